@@ -1,0 +1,1 @@
+awdsim_library(awdsim_common SOURCES input_error.cc)

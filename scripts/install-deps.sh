@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what awdsim needs to build and test on Debian 12, from Debian's packages only.
+# Run as root (or with sudo). Idempotent: packages already present are left as they are.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libode-dev libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+# CI also checks formatting and builds the libFuzzer target with clang
+if [[ "${AWDSIM_CI_TOOLS:-0}" == 1 ]]; then
+  packages+=(clang clang-format libclang-rt-14-dev)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"
