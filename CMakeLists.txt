@@ -43,3 +43,4 @@ if(AWDSIM_BUILD_TESTS)
 endif()
 
 add_subdirectory(common)
+add_subdirectory(numerics)

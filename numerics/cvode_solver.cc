@@ -1,0 +1,145 @@
+#include "numerics/cvode_solver.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cassert>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "common/input_error.h"
+
+namespace awdsim {
+namespace {
+
+Eigen::Map<Eigen::VectorXd> AsEigen(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v))};
+}
+
+}  // namespace
+
+CvodeSolver::CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& y0,
+                         const CvodeOptions& options)
+    : system_(system), n_(system->Size()), t_s_(t0_s) {
+  assert(y0.size() == n_);
+  assert(options.absolute_tolerance.size() == n_);
+  // one context per simulation: simulations in parallel threads share nothing
+  if (SUNContext_Create(nullptr, &context_) != 0) throw SimulationError("SUNContext_Create failed");
+  y_ = N_VNew_Serial(n_, context_);
+  atol_ = N_VNew_Serial(n_, context_);
+  matrix_ = SUNDenseMatrix(n_, n_, context_);
+  linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+  cvode_ = CVodeCreate(CV_BDF, context_);
+  if (!y_ || !atol_ || !matrix_ || !linear_solver_ || !cvode_) {
+    Free();
+    throw SimulationError("CVODE: out of memory while creating the solver");
+  }
+  AsEigen(y_) = y0;
+  AsEigen(atol_) = options.absolute_tolerance;
+  Check(CVodeSetErrHandlerFn(cvode_, &CvodeSolver::ErrorCallback, this), "CVodeSetErrHandlerFn");
+  Check(CVodeInit(cvode_, &CvodeSolver::RhsCallback, t0_s, y_), "CVodeInit");
+  Check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
+  Check(CVodeSVtolerances(cvode_, options.relative_tolerance, atol_), "CVodeSVtolerances");
+  Check(CVodeSetLinearSolver(cvode_, linear_solver_, matrix_), "CVodeSetLinearSolver");
+  Check(CVodeSetJacFn(cvode_, &CvodeSolver::JacobianCallback), "CVodeSetJacFn");
+  Check(CVodeSetMaxNumSteps(cvode_, options.max_steps), "CVodeSetMaxNumSteps");
+  if (options.max_step_s > 0.0)
+    Check(CVodeSetMaxStep(cvode_, options.max_step_s), "CVodeSetMaxStep");
+  // kept across CVodeReInit, so every restart starts with this step
+  if (options.initial_step_s > 0.0)
+    Check(CVodeSetInitStep(cvode_, options.initial_step_s), "CVodeSetInitStep");
+}
+
+CvodeSolver::~CvodeSolver() { Free(); }
+
+void CvodeSolver::Free() {
+  if (cvode_) CVodeFree(&cvode_);
+  if (linear_solver_) SUNLinSolFree(linear_solver_);
+  if (matrix_) SUNMatDestroy(matrix_);
+  if (atol_) N_VDestroy(atol_);
+  if (y_) N_VDestroy(y_);
+  if (context_) SUNContext_Free(&context_);
+  cvode_ = nullptr;
+  linear_solver_ = nullptr;
+  matrix_ = nullptr;
+  atol_ = nullptr;
+  y_ = nullptr;
+  context_ = nullptr;
+}
+
+void CvodeSolver::Reinit(double t_s, const Eigen::VectorXd& y) {
+  AsEigen(y_) = y;
+  Reinit(t_s);
+}
+
+void CvodeSolver::Reinit(double t_s) {
+  // CVodeReInit zeroes CVODE's counters: bank them so Stats() covers the whole run
+  banked_ = Stats();
+  t_s_ = t_s;
+  Check(CVodeReInit(cvode_, t_s, y_), "CVodeReInit");
+  ++reinits_;
+}
+
+void CvodeSolver::AdvanceTo(double t_out_s) {
+  double t_reached = t_s_;
+  Check(CVode(cvode_, t_out_s, y_, &t_reached, CV_NORMAL), "CVode");
+  t_s_ = t_out_s;
+}
+
+Eigen::Map<const Eigen::VectorXd> CvodeSolver::state() const {
+  return {N_VGetArrayPointer(y_), static_cast<Eigen::Index>(n_)};
+}
+
+CvodeStats CvodeSolver::Stats() const {
+  long steps = 0, rhs = 0, jac = 0, err = 0, conv = 0;
+  CVodeGetNumSteps(cvode_, &steps);
+  CVodeGetNumRhsEvals(cvode_, &rhs);
+  CVodeGetNumJacEvals(cvode_, &jac);
+  CVodeGetNumErrTestFails(cvode_, &err);
+  CVodeGetNumNonlinSolvConvFails(cvode_, &conv);
+  CvodeStats s;
+  s.steps = banked_.steps + steps;
+  s.rhs_evaluations = banked_.rhs_evaluations + rhs;
+  s.jacobian_evaluations = banked_.jacobian_evaluations + jac;
+  s.error_test_failures = banked_.error_test_failures + err;
+  s.nonlinear_convergence_failures = banked_.nonlinear_convergence_failures + conv;
+  s.reinits = reinits_;
+  return s;
+}
+
+int CvodeSolver::RhsCallback(double t, N_Vector y, N_Vector ydot, void* user) {
+  auto* self = static_cast<CvodeSolver*>(user);
+  self->system_->Rhs(t, AsEigen(y), AsEigen(ydot));
+  // a non-finite derivative is a recoverable failure: CVODE retries with a smaller step and
+  // reports CV_RHSFUNC_FAIL if it persists
+  return AsEigen(ydot).allFinite() ? 0 : 1;
+}
+
+int CvodeSolver::JacobianCallback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user,
+                                  N_Vector, N_Vector, N_Vector) {
+  auto* self = static_cast<CvodeSolver*>(user);
+  Eigen::Map<Eigen::MatrixXd> j(SM_DATA_D(jac), self->n_, self->n_);
+  j.setZero();
+  self->system_->Jacobian(t, AsEigen(y), j);
+  return 0;
+}
+
+void CvodeSolver::ErrorCallback(int /*error_code*/, const char* module, const char* function,
+                                char* message, void* user) {
+  auto* self = static_cast<CvodeSolver*>(user);
+  self->last_message_ = std::string(module) + "::" + function + ": " + message;
+}
+
+void CvodeSolver::Check(int flag, const char* call) const {
+  if (flag >= 0) return;
+  char* flag_name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string msg =
+      std::string(call) + " failed at t = " + std::to_string(t_s_) + " s (" + flag_name + ")";
+  std::free(flag_name);
+  if (!last_message_.empty()) msg += ": " + last_message_;
+  throw SimulationError(msg);
+}
+
+}  // namespace awdsim

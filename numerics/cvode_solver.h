@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// CvodeSolver: a small RAII wrapper around SUNDIALS CVODE (BDF, dense direct linear solver,
+/// user Jacobian) for the stiff driveline/coupling state. It owns the SUNDIALS context, vector,
+/// matrix, linear solver and integrator memory, turns every failing return code into an
+/// exception carrying CVODE's own message, and exposes the state as an Eigen map over the
+/// SUNDIALS vector (no copies).
+///
+/// Output is macro-step based, internal steps are not: AdvanceTo(t_out) returns the state at
+/// t_out interpolated from CVODE's own steps, which may run past t_out while the inputs stay
+/// the same (so a settled pressure costs one cheap interpolation per macro step, not one
+/// integrator step). The contract is therefore: the right-hand side may change only where the
+/// caller calls Reinit(t) — at a jump of an input (a new valve stiffness), with the state
+/// interpolated at t. CVODE's history assumes a smooth right-hand side (TOOLCHAIN.md: a jump
+/// inside a running integration fails with -3), and a restart also discards the steps it had
+/// taken beyond t with the old inputs. No stop time is ever set, which also avoids the trap of
+/// a stop time surviving CVodeReInit (TOOLCHAIN.md, -22).
+
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nvector.h>
+
+#include <Eigen/Core>
+#include <string>
+
+namespace awdsim {
+
+/// The ODE system y' = f(t, y) with its Jacobian ∂f/∂y.
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int Size() const = 0;
+  /// f(t, y) into ydot. Must not allocate.
+  virtual void Rhs(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                   Eigen::Ref<Eigen::VectorXd> ydot) = 0;
+  /// ∂f/∂y into jac (dense, column-major, already zeroed). Must not allocate.
+  virtual void Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                        Eigen::Ref<Eigen::MatrixXd> jac) = 0;
+};
+
+struct CvodeOptions {
+  double relative_tolerance{1e-8};     ///< rtol
+  Eigen::VectorXd absolute_tolerance;  ///< atol per state component, > 0
+  long max_steps{5000};                ///< mxstep per AdvanceTo call
+  double max_step_s{0.0};              ///< largest internal step, 0 = unlimited
+  /// first internal step after (re)initialisation; 0 lets CVODE estimate it, which costs
+  /// extra right-hand-side evaluations and often a rejected step at every restart
+  double initial_step_s{0.0};
+};
+
+/// Work counters of one integration, for the run summary and health checks.
+struct CvodeStats {
+  long steps{0};
+  long rhs_evaluations{0};
+  long jacobian_evaluations{0};
+  long error_test_failures{0};
+  long nonlinear_convergence_failures{0};
+  long reinits{0};
+};
+
+class CvodeSolver {
+ public:
+  /// Takes a non-owning pointer to the system; it must outlive the solver.
+  CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& y0,
+              const CvodeOptions& options);
+  ~CvodeSolver();
+  CvodeSolver(const CvodeSolver&) = delete;
+  CvodeSolver& operator=(const CvodeSolver&) = delete;
+
+  /// Restart at (t_s, y) after an input jump; the history is discarded.
+  void Reinit(double t_s, const Eigen::VectorXd& y);
+  /// Restart at t_s from the current state.
+  void Reinit(double t_s);
+  /// The state at t_out_s >= time_s() (CVODE may have stepped beyond it internally).
+  /// Throws SimulationError on failure.
+  void AdvanceTo(double t_out_s);
+
+  /// Current state (valid until the next call), and its time.
+  Eigen::Map<const Eigen::VectorXd> state() const;
+  double time_s() const { return t_s_; }
+  CvodeStats Stats() const;
+
+ private:
+  static int RhsCallback(double t, N_Vector y, N_Vector ydot, void* user);
+  static int JacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user,
+                              N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
+  static void ErrorCallback(int error_code, const char* module, const char* function, char* message,
+                            void* user);
+  void Check(int flag, const char* call) const;
+  void Free();
+
+  OdeSystem* system_;
+  int n_;
+  double t_s_;
+  long reinits_{0};
+  CvodeStats banked_;  // counters from before the last Reinit
+  SUNContext context_{nullptr};
+  N_Vector y_{nullptr};
+  N_Vector atol_{nullptr};
+  SUNMatrix matrix_{nullptr};
+  SUNLinearSolver linear_solver_{nullptr};
+  void* cvode_{nullptr};
+  mutable std::string last_message_;
+};
+
+}  // namespace awdsim
