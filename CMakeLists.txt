@@ -44,3 +44,4 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(numerics)
+add_subdirectory(coupling)
