@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The ECU-side valve controller interface. A controller sees only what the coupling's ECU
+/// sees (thesis ch. 1.2, 3.1, 6.1): the filtered A/D pressure reading, the differential speed
+/// and oil temperature as the bus reports them, the stepper position; it commands the throttle
+/// valve's stiffness δ. It never reads physics state. It is stepped every sample_time_s by the
+/// co-simulation master; its output is held until the next step (zero-order hold).
+///
+/// The versioned C plugin ABI (issue 4) wraps this same shape: inputs in, valve command out.
+
+#include <memory>
+#include <string>
+
+#include "controllers/controller_params.h"
+
+namespace awdsim {
+
+/// What the ECU knows at a controller sample (units in the names).
+struct EcuInputs {
+  double time_s{0.0};                  ///< ECU clock
+  double pressure_measured_Pa{0.0};    ///< calibrated, filtered A/D pressure reading
+  double slip_speed_rad_s{0.0};        ///< differential speed as estimated by the ECU
+  double oil_temperature_degC{40.0};   ///< oil temperature sensor
+  double stepper_position_steps{0.0};  ///< stepper motor position (0 = needle fully open)
+};
+
+/// What the controller commands for the next period.
+struct ValveCommand {
+  double stiffness_cmd_Pa_s_m3{0.0};  ///< wanted valve stiffness δ (continuous)
+  double pressure_setpoint_Pa{0.0};   ///< the set-point it is tracking, NaN if none (for logs)
+  bool valve_powered{true};           ///< false: stepper unpowered, spring opens the needle
+  bool output_limited{false};         ///< the controller's own output limit clipped the command
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Back to the state at t = 0 (no allocation).
+  virtual void Reset() = 0;
+  /// One controller period. Must not allocate.
+  virtual ValveCommand Step(const EcuInputs& in) = 0;
+};
+
+/// The built-in controller named by params.type; params were validated by the loader.
+std::unique_ptr<Controller> MakeController(const ControllerParams& params);
+
+}  // namespace awdsim
