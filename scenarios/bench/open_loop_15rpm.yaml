@@ -1,0 +1,30 @@
+# Thesis ch. 6.3.2 / appendix B-3: open-loop stiffness steps on the test bench
+# ("Mini-Hägglundaren") at a constant slip speed of 15 rpm. The stiffness values are chosen so
+# that the pressure should reach 30, 50, 70 and again 30 bar: delta = (p - p_f) / (k * omega)
+# with the bench pump k = 1.4e-6 m^3/rad and p_f = 3 bar. Open-loop time constant delta/c
+# = 0.132 / 0.23 / 0.328 s.
+#
+name: bench_open_loop_15rpm
+kind: bench
+duration_s: 16
+step_s: 0.001
+bench:
+  slip_speed_rad_s: 1.570796327   # 15 rpm
+coupling:
+  pump_capacity_m3_rad: 1.4e-6   # bench pump (the car's has half the capacity)
+  elasticity_Pa_m3: 9.3e12       # k*c = 1.3e7 Pa/rad (thesis time constants 0.1-1 s)
+  feed_pressure_Pa: 3.0e5
+  initial_pressure_Pa: 3.0e5
+output:
+  # each level is held 4 s and its final value averaged over the last 2 s: a whole number of
+  # pump ripple periods at every bench speed (6 ripples per revolution: 2 s at 5 rpm), so the
+  # ripple does not bias the steady-state error
+  final_window_fraction: 0.5
+controller:
+  type: open_loop
+  sample_time_s: 0.01
+  stiffness_schedule:
+    - [0, 1.228e+12]   # 30 bar
+    - [4, 2.137e+12]   # 50 bar
+    - [8, 3.047e+12]   # 70 bar
+    - [12, 1.228e+12]   # 30 bar

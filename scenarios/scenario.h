@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// Scenario: everything one run needs, as loaded from a scenario file and --set overrides.
+/// Plain data; every field is registered once in scenarios/scenario_fields.cc, and that one
+/// list drives loading, validation, dumping (scenario.resolved.yaml), --set and `awdsim keys`.
+
+#include <cmath>
+#include <string>
+
+#include "controllers/controller_params.h"
+#include "coupling/coupling_params.h"
+
+namespace awdsim {
+
+/// The test bench ("Mini-Hägglundaren", thesis ch. 6.3): the coupling at constant slip speed.
+struct BenchParams {
+  double slip_speed_rad_s{NAN};  ///< ω: constant input − output shaft speed, >= 0
+  /// optional load-disturbance step (thesis ch. 3.2: ω enters as a disturbance through γ):
+  /// ω(t) = slip_speed_rad_s + slip_speed_step_rad_s for t >= slip_speed_step_time_s
+  double slip_speed_step_rad_s{0.0};   ///< Δω of the step, any sign, ω + Δω >= 0
+  double slip_speed_step_time_s{0.0};  ///< time of the step, >= 0 (ignored if Δω = 0)
+
+  double SlipSpeedAt(double time_s) const {
+    return slip_speed_step_rad_s != 0.0 && time_s >= slip_speed_step_time_s
+               ? slip_speed_rad_s + slip_speed_step_rad_s
+               : slip_speed_rad_s;
+  }
+};
+
+/// CVODE settings for the driveline/coupling state.
+struct SolverParams {
+  double relative_tolerance{
+      1e-6};  ///< CVODE rtol (1e-6: 7 Pa at 70 bar, 1e-3 of an A/D step), (0, 1e-2]
+  double pressure_tolerance_Pa{1e-2};  ///< CVODE atol on pressures, > 0
+  int max_steps_per_macro_step{5000};  ///< CVODE mxstep per macro step, >= 1
+  /// first internal step after each restart (an input jump), (0, step_s]; saves CVODE's own
+  /// estimate, which costs extra evaluations and a rejected step at most restarts
+  double initial_step_s{1e-5};
+};
+
+/// What the run writes.
+struct OutputParams {
+  int decimation{1};         ///< write every n-th macro step to timeseries.csv, >= 1
+  double settle_band{0.02};  ///< settling band of the step metrics (stepinfo: 2 %), (0, 0.5)
+  double final_window_fraction{0.1};  ///< final value: mean over this last part of a step, (0, 1]
+};
+
+struct Scenario {
+  std::string name;           ///< run name (output folder out/<name>/), [A-Za-z0-9_.-]+
+  std::string kind{"bench"};  ///< bench (vehicle follows with the car)
+  double duration_s{NAN};     ///< simulated time, > 0
+  double step_s{1e-3};        ///< macro step h (thesis rates are multiples of it), > 0
+  CouplingParams coupling;
+  BenchParams bench;
+  ControllerParams controller;
+  SolverParams solver;
+  OutputParams output;
+
+  std::string source_file;  ///< where it was loaded from (not a key)
+};
+
+}  // namespace awdsim

@@ -1,0 +1,11 @@
+# expect: key 'coupling.feed_pressure_Pa': expected a finite number (unit Pa) >= 0, got '.inf'
+# line: 11
+name: inf_value
+duration_s: 4
+bench:
+  slip_speed_rad_s: 1.0472
+controller:
+  type: open_loop
+  stiffness_schedule: [[0, 1.0e12], [1, 3.0e12]]
+coupling:
+  feed_pressure_Pa: .inf

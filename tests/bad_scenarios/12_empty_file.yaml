@@ -1,0 +1,4 @@
+# expect: the scenario file is empty
+# line: 1
+
+

@@ -1,0 +1,11 @@
+# expect: expected one YAML document, found more
+# line: 11
+name: two_documents
+duration_s: 4
+bench:
+  slip_speed_rad_s: 1.0472
+controller:
+  type: open_loop
+  stiffness_schedule: [[0, 1.0e12], [1, 3.0e12]]
+---
+name: second
