@@ -1,0 +1,4 @@
+add_executable(awdsim main.cc)
+target_link_libraries(awdsim PRIVATE awdsim_sim CLI11::CLI11 awdsim_warnings)
+# the executable lands in the build root so that scripts can call build/awdsim
+set_target_properties(awdsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

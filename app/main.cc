@@ -1,0 +1,109 @@
+// awdsim: the command line. Subcommands: run, check, keys. Exit codes: 0 success, 2 bad input
+// (scenario file, --set value, command-line usage, output folder), 1 simulation failure.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "common/input_error.h"
+#include "output/run_output.h"
+#include "scenarios/scenario_loader.h"
+#include "sim/run_scenario.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitSimulationFailure = 1;
+constexpr int kExitBadInput = 2;
+
+constexpr const char* kDescription =
+    "awdsim: co-simulation of an all-wheel-drive car whose rear axle is driven through a\n"
+    "hydraulic limited-slip (Haldex) coupling, after the 1999 thesis 'Pressure Control of\n"
+    "Haldex Limited Slip Coupling'. Scenario files (YAML, SI units in every key name) describe\n"
+    "a run: the coupling on its test bench (kind: bench) at a constant slip speed, its valve\n"
+    "driven open loop or by a PI pressure controller.\n";
+
+constexpr const char* kFooter =
+    "\nExamples:\n"
+    "  awdsim run scenarios/bench/pi_10rpm.yaml\n"
+    "  awdsim run scenarios/bench/open_loop_05rpm.yaml --out /tmp/ol5 \\\n"
+    "      --set coupling.ideal=true --set coupling.elasticity_Pa_m3=2e13\n"
+    "  awdsim check scenarios/bench/pi_10rpm.yaml --set controller.gain_s_m3=5e5\n"
+    "  awdsim keys            # every scenario key with unit, default, range and meaning\n"
+    "\nExit codes: 0 success, 2 bad input (the message names file, line, column and key),\n"
+    "1 simulation failure (solver or non-finite state; nothing is written).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{kDescription, "awdsim"};
+  app.footer(kFooter);
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "awdsim 0.1.0");
+
+  std::string scenario_path;
+  std::string out_dir;
+  std::vector<std::string> overrides;
+
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Run one scenario and write timeseries.csv, metrics.json and scenario.resolved.yaml\n"
+      "into --out (default out/<scenario name>/), then print a short summary. The files are\n"
+      "written only if the whole run succeeds; earlier results are never half-overwritten.");
+  run->add_option("SCENARIO", scenario_path, "scenario file (.yaml)")->required();
+  run->add_option("--out", out_dir, "output folder (default: out/<name>/)");
+  run->add_option("--set", overrides,
+                  "override a scenario key by its dotted path, KEY=VALUE, validated like the\n"
+                  "file (e.g. --set coupling.elasticity_Pa_m3=2e13,\n"
+                  "--set controller.pressure_setpoint_schedule=[[0,3e6],[2,5e6]]); repeatable")
+      ->allow_extra_args(false);
+
+  CLI::App* check = app.add_subcommand(
+      "check",
+      "Validate a scenario (with --set overrides) and print it resolved: every key\n"
+      "with the value that a run would use, defaults included.");
+  check->add_option("SCENARIO", scenario_path, "scenario file (.yaml)")->required();
+  check->add_option("--set", overrides, "override a scenario key, KEY=VALUE; repeatable")
+      ->allow_extra_args(false);
+
+  CLI::App* keys = app.add_subcommand(
+      "keys", "List every scenario key with its type, unit, default, valid range and meaning.");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+
+  try {
+    if (keys->parsed()) {
+      std::fputs(awdsim::DescribeKeys().c_str(), stdout);
+      return kExitOk;
+    }
+    const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
+    if (check->parsed()) {
+      std::fputs(awdsim::DumpResolvedYaml(scenario).c_str(), stdout);
+      return kExitOk;
+    }
+    if (run->parsed()) {
+      if (out_dir.empty()) out_dir = "out/" + scenario.name;
+      const awdsim::RunReport report = awdsim::RunScenario(scenario, out_dir);
+      std::fputs(report.summary.c_str(), stdout);
+      return kExitOk;
+    }
+  } catch (const awdsim::InputError& e) {
+    std::fprintf(stderr, "awdsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const awdsim::OutputError& e) {
+    std::fprintf(stderr, "awdsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const awdsim::SimulationError& e) {
+    std::fprintf(stderr, "awdsim: simulation failed: %s\n(nothing was written)\n", e.what());
+    return kExitSimulationFailure;
+  }
+  return kExitOk;
+}

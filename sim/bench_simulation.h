@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// BenchSimulation: the co-simulation master for the thesis's test bench (ch. 6.3, the
+/// "Mini-Hägglundaren"): the coupling driven at a constant slip speed, its valve commanded by an
+/// ECU-side controller through the stepper and linearisation table, its pressure read through
+/// the sensor chain. One object per run, no global state, so runs can go in parallel threads.
+///
+/// State integrated by CVODE across each macro step h (inputs held):
+///   p      oil pressure at the clutch piston        dp/dt   = c·(Q_pump(ω, θ) − (p − p_f)/δ + ...)
+///   p_max  the pressure with the valve shut          dp_max/dt = c·(Q_pump(ω, θ) + ...), δ = ∞
+///   θ      integrated slip angle (pump ripple phase)  dθ/dt   = ω
+/// p_max is the thesis's "maximum pressure", the control authority (appendix C).
+///
+/// Rates run on integer macro-step counters: A/D every adc_period_s, controller every
+/// sample_time_s, stepper every stepper_step_period_s (the loader checks they are multiples of h).
+
+#include <memory>
+
+#include "controllers/controller.h"
+#include "coupling/clutch_pack.h"
+#include "coupling/differential_pump.h"
+#include "coupling/hydraulic_circuit.h"
+#include "coupling/pressure_sensor_chain.h"
+#include "coupling/valve_actuator.h"
+#include "numerics/cvode_solver.h"
+#include "scenarios/scenario.h"
+#include "sim/signal_table.h"
+
+namespace awdsim {
+
+/// Counters of numerical work and trouble, reported in the run summary and metrics.json.
+struct RunHealth {
+  CvodeStats cvode;
+  long macro_steps{0};
+  long valve_saturated_samples{0};  ///< controller samples whose command the table clamped
+  long needle_travel_steps{0};      ///< stepper steps travelled (valve wear, thesis ch. 7.1)
+};
+
+class BenchSimulation {
+ public:
+  /// Channel names, in column order. time_s first.
+  static std::vector<std::string> ChannelNames();
+
+  /// The scenario must have been validated by the loader (kind bench).
+  explicit BenchSimulation(const Scenario& scenario);
+  ~BenchSimulation();
+
+  /// Runs the whole scenario. Throws SimulationError on numerical failure.
+  void Run();
+
+  const SignalTable& signals() const { return signals_; }
+  const RunHealth& health() const { return health_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  class Plant;
+
+  void Sample(long k);
+  void Log(long k);
+
+  Scenario scenario_;
+  DifferentialPump pump_;
+  HydraulicCircuit circuit_;
+  ValveActuator valve_;
+  ClutchPack clutch_;
+  PressureSensorChain sensor_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<CvodeSolver> solver_;
+  SignalTable signals_;
+  RunHealth health_;
+
+  long steps_total_{0};
+  long adc_every_{1}, controller_every_{1}, stepper_every_{1};
+  ValveCommand command_;
+  bool saturated_{false};  // the last command was clipped by a controller or table limit
+};
+
+}  // namespace awdsim

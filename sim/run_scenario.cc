@@ -1,0 +1,94 @@
+#include "sim/run_scenario.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "output/csv_writer.h"
+#include "output/run_output.h"
+#include "scenarios/scenario_loader.h"
+
+namespace awdsim {
+namespace {
+
+std::string Fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string Summary(const Scenario& s, const RunReport& r, double wall_s) {
+  constexpr double kPaPerBar = 1e5;
+  char line[256];
+  std::string out;
+  std::snprintf(line, sizeof line,
+                "%s: %s, controller %s, %.3g s simulated in %.3g ms wall (real-time factor %.2g)\n",
+                s.name.c_str(), s.kind.c_str(), s.controller.type.c_str(), s.duration_s,
+                wall_s * 1e3, wall_s / s.duration_s);
+  out += line;
+  out +=
+      "  step  t_s     from_bar  target_bar  final_bar  rise_s  settle_s  overshoot_%  "
+      "error_bar  saturated\n";
+  for (const BenchStepMetrics& st : r.metrics.steps) {
+    const StepResponse& x = st.response;
+    std::snprintf(line, sizeof line, "  %4d  %-6s  %8s  %10s  %9s  %6s  %8s  %11s  %9s  %s\n",
+                  st.index, Fixed(x.t_step_s, 2).c_str(), Fixed(x.y_init / kPaPerBar, 2).c_str(),
+                  Fixed(x.target / kPaPerBar, 2).c_str(), Fixed(x.y_final / kPaPerBar, 2).c_str(),
+                  Fixed(x.rise_time_s, 3).c_str(), Fixed(x.settling_time_s, 3).c_str(),
+                  Fixed(x.overshoot_pct, 1).c_str(),
+                  Fixed(x.steady_state_error / kPaPerBar, 3).c_str(),
+                  st.stiffness_saturated ? "yes" : "no");
+    out += line;
+  }
+  std::snprintf(line, sizeof line,
+                "  solver: %ld macro steps, %ld CVODE steps, %ld restarts, %ld error-test and %ld "
+                "convergence failures\n",
+                r.health.macro_steps, r.health.cvode.steps, r.health.cvode.reinits,
+                r.health.cvode.error_test_failures, r.health.cvode.nonlinear_convergence_failures);
+  out += line;
+  return out;
+}
+
+}  // namespace
+
+std::string TimeseriesCsv(const SignalTable& signals, int decimation) {
+  CsvWriter csv(signals.names());
+  const std::size_t every = static_cast<std::size_t>(decimation);
+  csv.Reserve(signals.rows() / every + 1);
+  for (std::size_t r = 0; r < signals.rows(); r += every) csv.AddRow(signals.Row(r));
+  return csv.str();
+}
+
+RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
+  const auto start = std::chrono::steady_clock::now();
+  BenchSimulation sim(scenario);
+  sim.Run();
+  RunReport report;
+  report.metrics = ComputeBenchMetrics(sim);
+  report.health = sim.health();
+  if (files) {
+    files->timeseries_csv = TimeseriesCsv(sim.signals(), scenario.output.decimation);
+    files->metrics_json = BenchMetricsJson(sim, report.metrics);
+    files->resolved_yaml = DumpResolvedYaml(scenario);
+  }
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.summary = Summary(scenario, report, report.wall_time_s);
+  return report;
+}
+
+RunReport RunScenario(const Scenario& scenario, const std::string& out_dir) {
+  RunFiles files;
+  RunReport report = SimulateScenario(scenario, &files);
+  RunOutputDir dir(out_dir);
+  dir.Add("timeseries.csv", std::move(files.timeseries_csv));
+  dir.Add("metrics.json", std::move(files.metrics_json));
+  dir.Add("scenario.resolved.yaml", std::move(files.resolved_yaml));
+  dir.Commit();
+  report.summary +=
+      "  wrote " + out_dir + "/{timeseries.csv,metrics.json,scenario.resolved.yaml}\n";
+  return report;
+}
+
+}  // namespace awdsim

@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// RunScenario: one whole run as the command line does it: simulate, compute metrics, and
+/// write timeseries.csv, metrics.json and scenario.resolved.yaml into the output folder, all
+/// or nothing (a failed run leaves earlier results untouched).
+
+#include <string>
+
+#include "scenarios/scenario.h"
+#include "sim/bench_metrics.h"
+
+namespace awdsim {
+
+struct RunFiles {
+  std::string timeseries_csv;
+  std::string metrics_json;
+  std::string resolved_yaml;
+};
+
+struct RunReport {
+  BenchMetrics metrics;
+  RunHealth health;
+  double wall_time_s{0.0};  ///< simulation + output formatting, not the disk writes
+  std::string summary;      ///< the short human-readable summary the CLI prints
+};
+
+/// Simulates and formats the three output files in memory (no disk I/O).
+RunReport SimulateScenario(const Scenario& scenario, RunFiles* files);
+
+/// SimulateScenario, then commits the files to out_dir atomically.
+RunReport RunScenario(const Scenario& scenario, const std::string& out_dir);
+
+/// timeseries.csv text of a finished simulation, every decimation-th row.
+std::string TimeseriesCsv(const SignalTable& signals, int decimation);
+
+}  // namespace awdsim

@@ -1,0 +1,160 @@
+// The command line as users and scripts meet it: exit codes, messages naming file, line and
+// key, nothing written on bad input, byte-identical output from identical runs.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("awdsim_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// runs awdsim with args (already shell-quoted), capturing stdout and stderr
+Result Awdsim(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const fs::path out = dir / ("awdsim_out_" + tag), err = dir / ("awdsim_err_" + tag);
+  const std::string cmd =
+      std::string(AWDSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string Src(const std::string& rel) { return std::string(AWDSIM_SOURCE_DIR) + "/" + rel; }
+
+TEST(Cli, HelpTeachesAndExitsZero) {
+  const Result r = Awdsim("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* word : {"run", "check", "keys", "--set", "Exit codes"})
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  const Result run = Awdsim("run --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("--out"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorIsExitTwo) {
+  EXPECT_EQ(Awdsim("").exit_code, 2);
+  EXPECT_EQ(Awdsim("frobnicate").exit_code, 2);
+  EXPECT_EQ(Awdsim("run").exit_code, 2);
+}
+
+TEST(Cli, KeysListsEveryDocumentedKey) {
+  const Result r = Awdsim("keys");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* key :
+       {"coupling.pump_capacity_m3_rad", "coupling.elasticity_Pa_m3", "coupling.feed_pressure_Pa",
+        "coupling.initial_pressure_Pa", "coupling.ideal", "bench.slip_speed_rad_s",
+        "controller.type", "controller.sample_time_s", "controller.stiffness_schedule",
+        "controller.pressure_setpoint_schedule", "controller.gain_s_m3",
+        "controller.integral_time_s", "controller.tracking_time_s", "step_s", "duration_s"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+}
+
+// Every file of the bad-input catalogue: exit code 2, the message names the file and the line
+// given in the file's "# line: N" comment, and no output folder appears.
+TEST(Cli, BadScenarioCatalogueIsRefusedAndWritesNothing) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(Src("tests/bad_scenarios"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    SCOPED_TRACE(entry.path().filename().string());
+    const std::string text = ReadFile(entry.path());
+    std::smatch m;
+    const fs::path out = TempDir("bad") / "run";
+    const Result r = Awdsim("run " + entry.path().string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(entry.path().filename().string()), std::string::npos) << r.err;
+    if (std::regex_search(text, m, std::regex("# line: ([0-9]+)"))) {
+      EXPECT_NE(r.err.find(":" + m[1].str() + ":"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_GE(files, 15);
+}
+
+TEST(Cli, MissingFileAndBadOverrideAreExitTwo) {
+  Result r = Awdsim("run /nonexistent/scenario.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/scenario.yaml"), std::string::npos) << r.err;
+  r = Awdsim("check " + Src("scenarios/bench/pi_10rpm.yaml") + " --set coupling.elasticity=2e13");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("coupling.elasticity_Pa_m3"), std::string::npos) << r.err;  // did you mean
+  r = Awdsim("check " + Src("scenarios/bench/pi_10rpm.yaml") +
+             " --set coupling.elasticity_Pa_m3=-1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--set"), std::string::npos) << r.err;
+}
+
+// Same scenario, same build: byte-identical outputs. The resolved scenario runs to the same.
+TEST(Cli, RunsAreDeterministicAndResolvedScenarioReproduces) {
+  const fs::path dir = TempDir("det");
+  const std::string scenario = Src("scenarios/bench/pi_10rpm.yaml");
+  ASSERT_EQ(Awdsim("run " + scenario + " --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(Awdsim("run " + scenario + " --out " + (dir / "b").string()).exit_code, 0);
+  for (const char* f : {"timeseries.csv", "metrics.json", "scenario.resolved.yaml"}) {
+    ASSERT_TRUE(fs::exists(dir / "a" / f)) << f;
+    EXPECT_EQ(ReadFile(dir / "a" / f), ReadFile(dir / "b" / f)) << f;
+  }
+  const std::string csv = ReadFile(dir / "a" / "timeseries.csv");
+  EXPECT_EQ(csv.rfind("time_s,", 0), 0u);
+  for (const char* col :
+       {"pressure_Pa", "pressure_measured_Pa", "pressure_setpoint_Pa", "stiffness_cmd_Pa_s_m3",
+        "stiffness_Pa_s_m3", "slip_speed_rad_s", "clutch_torque_Nm", "pressure_max_Pa"})
+    EXPECT_NE(csv.substr(0, csv.find('\n')).find(col), std::string::npos) << col;
+  ASSERT_EQ(Awdsim("run " + (dir / "a" / "scenario.resolved.yaml").string() + " --out " +
+                   (dir / "c").string())
+                .exit_code,
+            0);
+  EXPECT_EQ(ReadFile(dir / "a" / "timeseries.csv"), ReadFile(dir / "c" / "timeseries.csv"));
+}
+
+// A failing run (bad input, or the solver giving up) leaves earlier results untouched.
+TEST(Cli, FailedRunLosesNothingAlreadyWritten) {
+  const fs::path dir = TempDir("keep");
+  const std::string scenario = Src("scenarios/bench/open_loop_10rpm.yaml");
+  ASSERT_EQ(Awdsim("run " + scenario + " --out " + dir.string()).exit_code, 0);
+  const std::string before = ReadFile(dir / "timeseries.csv");
+  Result r = Awdsim("run " + scenario + " --out " + dir.string() + " --set duration_s=-3");
+  EXPECT_EQ(r.exit_code, 2);
+  // one internal CVODE step per macro step cannot integrate 1 ms at rtol 1e−8: solver failure
+  r = Awdsim("run " + scenario + " --out " + dir.string() +
+             " --set solver.max_steps_per_macro_step=1 --set solver.relative_tolerance=1e-12");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("CVode"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadFile(dir / "timeseries.csv"), before);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+}
+
+}  // namespace
