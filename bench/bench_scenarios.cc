@@ -52,12 +52,14 @@ void BM_BareCvodeBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_BareCvodeBaseline)->Unit(benchmark::kMillisecond);
 
-// One whole run as `awdsim run` does it, output files formatted in memory (no disk writes).
-void BM_BenchScenario(benchmark::State& state, const std::string& file) {
+// One whole run as `awdsim run` does it, output files formatted in memory (no disk writes);
+// with_output = false: simulation and metrics only, to split the cost.
+void BM_BenchScenario(benchmark::State& state, const std::string& file, bool with_output) {
   const awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(file));
   for (auto _ : state) {
     awdsim::RunFiles files;
-    const awdsim::RunReport report = awdsim::SimulateScenario(scenario, &files);
+    const awdsim::RunReport report =
+        awdsim::SimulateScenario(scenario, with_output ? &files : nullptr);
     benchmark::DoNotOptimize(files.timeseries_csv.data());
     benchmark::DoNotOptimize(report.metrics.pressure_final_Pa);
   }
@@ -69,9 +71,14 @@ void BM_BenchScenario(benchmark::State& state, const std::string& file) {
 const int kRegistered = [] {
   for (const char* name : {"open_loop_05rpm", "open_loop_10rpm", "open_loop_15rpm",
                            "open_loop_20rpm", "pi_05rpm", "pi_10rpm", "pi_15rpm", "pi_20rpm"}) {
-    benchmark::RegisterBenchmark((std::string("BM_BenchScenario/") + name).c_str(),
-                                 BM_BenchScenario, std::string("scenarios/bench/") + name + ".yaml")
-        ->Unit(benchmark::kMillisecond);
+    const std::string file = std::string("scenarios/bench/") + name + ".yaml";
+    for (const bool with_output : {true, false}) {
+      const std::string label = with_output ? "BM_BenchScenario/" : "BM_BenchScenarioNoOutput/";
+      benchmark::RegisterBenchmark((label + name).c_str(), [file,
+                                                            with_output](benchmark::State& st) {
+        BM_BenchScenario(st, file, with_output);
+      })->Unit(benchmark::kMillisecond);
+    }
   }
   return 0;
 }();

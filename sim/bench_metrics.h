@@ -23,7 +23,7 @@ struct BenchMetrics {
   double pressure_final_Pa{0.0};
   double pressure_max_final_Pa{0.0};
   double clutch_torque_final_Nm{0.0};
-  double needle_travel_steps{0.0};
+  long needle_travel_steps{0};
 };
 
 BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim);
