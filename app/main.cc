@@ -3,7 +3,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -33,8 +39,37 @@ constexpr const char* kFooter =
     "      --set coupling.ideal=true --set coupling.elasticity_Pa_m3=2e13\n"
     "  awdsim check scenarios/bench/pi_10rpm.yaml --set controller.gain_s_m3=5e5\n"
     "  awdsim keys            # every scenario key with unit, default, range and meaning\n"
+    "  awdsim plot out/bench_pi_10rpm   # the thesis's figures of a run, as PNG\n"
     "\nExit codes: 0 success, 2 bad input (the message names file, line, column and key),\n"
     "1 simulation failure (solver or non-finite state; nothing is written).\n";
+
+// the plot script's path is fixed at build time; AWDSIM_PLOT_SCRIPT and AWDSIM_PYTHON override
+int RunPlotScript(const std::string& run_dir, const std::string& out) {
+  const char* python = std::getenv("AWDSIM_PYTHON");
+  const char* script = std::getenv("AWDSIM_PLOT_SCRIPT");
+  std::vector<std::string> args = {python ? python : "/usr/bin/python3",
+                                   script ? script : AWDSIM_PLOT_SCRIPT, run_dir};
+  if (!out.empty()) {
+    args.push_back("--out");
+    args.push_back(out);
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(argv[0], argv.data());
+    std::fprintf(stderr, "awdsim plot: error: cannot run %s: %s\n", argv[0], std::strerror(errno));
+    _exit(kExitBadInput);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0) {
+    std::fprintf(stderr, "awdsim plot: error: cannot start the plot script: %s\n",
+                 std::strerror(errno));
+    return kExitBadInput;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : kExitSimulationFailure;
+}
 
 }  // namespace
 
@@ -72,6 +107,16 @@ int main(int argc, char** argv) {
   CLI::App* keys = app.add_subcommand(
       "keys", "List every scenario key with its type, unit, default, valid range and meaning.");
 
+  std::string run_dir;
+  std::string plot_out;
+  CLI::App* plot = app.add_subcommand(
+      "plot",
+      "Draw a run folder's signals as the thesis's appendix B/C figures (stiffness wanted and\n"
+      "actual; pressure actual, wanted and maximum) into RUN_DIR/plot.png. Needs Debian's\n"
+      "python3-matplotlib; the interpreter is /usr/bin/python3 (override: AWDSIM_PYTHON).");
+  plot->add_option("RUN_DIR", run_dir, "a folder written by awdsim run")->required();
+  plot->add_option("--out", plot_out, "PNG file to write (default RUN_DIR/plot.png)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +129,7 @@ int main(int argc, char** argv) {
       std::fputs(awdsim::DescribeKeys().c_str(), stdout);
       return kExitOk;
     }
+    if (plot->parsed()) return RunPlotScript(run_dir, plot_out);
     const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
     if (check->parsed()) {
       std::fputs(awdsim::DumpResolvedYaml(scenario).c_str(), stdout);

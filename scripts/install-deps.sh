@@ -7,6 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libode-dev libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib  # awdsim plot (Debian's, for /usr/bin/python3)
 )
 # CI also checks formatting and builds the libFuzzer target with clang
 if [[ "${AWDSIM_CI_TOOLS:-0}" == 1 ]]; then

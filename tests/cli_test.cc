@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,9 @@ std::string ReadFile(const fs::path& p) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("awdsim_cli_test_" + name);
+  // the pid keeps concurrent test runs (two build folders) apart
+  const fs::path dir =
+      fs::temp_directory_path() / ("awdsim_cli_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -137,6 +140,25 @@ TEST(Cli, RunsAreDeterministicAndResolvedScenarioReproduces) {
                 .exit_code,
             0);
   EXPECT_EQ(ReadFile(dir / "a" / "timeseries.csv"), ReadFile(dir / "c" / "timeseries.csv"));
+}
+
+// awdsim plot draws the thesis's figures of a run folder as PNG (needs Debian's matplotlib).
+TEST(Cli, PlotWritesPngOfARunAndRefusesBadFolders) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0)
+    GTEST_SKIP() << "python3-matplotlib not installed (scripts/install-deps.sh installs it)";
+  const fs::path dir = TempDir("plot");
+  ASSERT_EQ(Awdsim("run " + Src("scenarios/bench/pi_20rpm.yaml") + " --out " + dir.string() +
+                   " --set duration_s=2 --set controller.pressure_setpoint_schedule=[[0,3e6]]")
+                .exit_code,
+            0);
+  const Result r = Awdsim("plot " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = ReadFile(dir / "plot.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const Result bad = Awdsim("plot " + (dir / "nonexistent").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
 }
 
 // A failing run (bad input, or the solver giving up) leaves earlier results untouched.
