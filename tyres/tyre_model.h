@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// TyreModel: the interface between a slip tyre and the rest of the car. The driveline calls it
+/// inside its right-hand side (wheel spin is a driveline state, and tyre slip at low speed is
+/// where the stiffness lives); the chassis gets the step-averaged forces.
+///
+/// Conventions: axes ISO-W as MF-Tyre uses them (x forward along the wheel heading, y to the
+/// left, z up); κ = (ω·R_e − V_x)/|V_x| (positive when driving); α = atan(−V_y/|V_x|), the
+/// negative of TNO's α_W = atan(V_y/|V_x|), so that a positive α gives a positive (leftward)
+/// F_y; F_z > 0 is the vertical load. Implementations state their low-speed treatment.
+
+namespace awdsim {
+
+struct TyreInput {
+  double fz_N{0.0};       ///< vertical load, >= 0
+  double kappa{0.0};      ///< longitudinal slip ratio (transient slip if relaxation is used)
+  double alpha_rad{0.0};  ///< slip angle (transient slip angle if relaxation is used)
+  double gamma_rad{0.0};  ///< inclination (camber) angle
+  double vx_m_s{0.0};     ///< longitudinal speed of the wheel centre in the wheel frame
+  double mu_road{1.0};    ///< road friction relative to the tyre file's test surface, > 0
+};
+
+struct TyreForces {
+  double fx_N{0.0};   ///< longitudinal force on the wheel from the road
+  double fy_N{0.0};   ///< lateral force
+  double mz_Nm{0.0};  ///< aligning moment
+};
+
+class TyreModel {
+ public:
+  virtual ~TyreModel() = default;
+  /// Steady-state forces for the given slips. Must not allocate; thread-compatible (const).
+  virtual TyreForces Forces(const TyreInput& in) const = 0;
+  /// Effective rolling radius R_e [m] at load fz (κ uses it).
+  virtual double EffectiveRollingRadius_m(double fz_N) const = 0;
+  /// Relaxation lengths [m] at load fz: σ_κ (longitudinal) and σ_α (lateral).
+  virtual double LongitudinalRelaxationLength_m(double fz_N) const = 0;
+  virtual double LateralRelaxationLength_m(double fz_N) const = 0;
+};
+
+}  // namespace awdsim
