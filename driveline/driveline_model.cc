@@ -1,0 +1,413 @@
+#include "driveline/driveline_model.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "common/input_error.h"
+#include "tyres/transient_slip.h"
+
+namespace awdsim {
+namespace {
+
+constexpr double kShut = std::numeric_limits<double>::infinity();
+// a wheel in the air may report σ = 0 (MF relaxation ∝ F_z): floor it so dκ'/dt stays finite;
+// 1 cm relaxes in 1 ms at 10 m/s, faster than anything the chassis sees (documented choice)
+constexpr double kMinRelaxationLength_m = 0.01;
+// forward-difference step relative to the column's magnitude: sqrt(eps)
+const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
+
+// piecewise-linear interpolation in a table of rows {x, y}, x increasing; held outside
+double Interpolate(const std::vector<std::array<double, 2>>& table, double x) {
+  if (x <= table.front()[0]) return table.front()[1];
+  if (x >= table.back()[0]) return table.back()[1];
+  const auto upper =
+      std::upper_bound(table.begin(), table.end(), x,
+                       [](double v, const std::array<double, 2>& row) { return v < row[0]; });
+  const auto& hi = *upper;
+  const auto& lo = *(upper - 1);
+  return lo[1] + (hi[1] - lo[1]) * (x - lo[0]) / (hi[0] - lo[0]);
+}
+
+// inverse of a table whose y column is increasing too
+double InterpolateInverse(const std::vector<std::array<double, 2>>& table, double y) {
+  for (std::size_t i = 1; i < table.size(); ++i) {
+    if (y <= table[i][1] || i + 1 == table.size()) {
+      const auto& lo = table[i - 1];
+      const auto& hi = table[i];
+      return lo[0] + (hi[0] - lo[0]) * (y - lo[1]) / (hi[1] - lo[1]);
+    }
+  }
+  return table.back()[0];
+}
+
+}  // namespace
+
+DrivelineModel::DrivelineModel(const DrivelineParams& p, const CouplingParams& coupling,
+                               const TyreModel& front, const TyreModel& rear)
+    : params_((ValidateDrivelineParams(p), p)),
+      coupling_params_(coupling),
+      front_tyre_(front),
+      rear_tyre_(rear),
+      pump_(coupling),
+      circuit_(coupling),
+      clutch_(coupling) {
+  haldex_ = p.coupling_type == CouplingType::kHaldex;
+  has_coupling_input_ = p.coupling_type != CouplingType::kLocked;
+  size_ = haldex_ ? kMaxStates : (has_coupling_input_ ? kCoreStates + 1 : kCoreStates);
+  i_gf_ = p.FrontOverallRatio();
+  i_a_ = p.angle_gear_ratio;
+  i_r_ = p.RearFinalDriveRatio();
+  // rigid meshes eliminated: inertias reflected to the carrier they turn with
+  front_node_inertia_kg_m2_ =
+      p.front_carrier_inertia_kg_m2 + 2.0 * p.front_side_gear_inertia_kg_m2 +
+      p.gearbox_input_inertia_kg_m2 * i_gf_ * i_gf_ + p.angle_gear_inertia_kg_m2 * i_a_ * i_a_;
+  rear_node_inertia_kg_m2_ = p.rear_carrier_inertia_kg_m2 + 2.0 * p.rear_side_gear_inertia_kg_m2 +
+                             p.coupling_output_inertia_kg_m2 * i_r_ * i_r_;
+  coupling_input_inertia_kg_m2_ = p.propshaft_inertia_kg_m2 + p.coupling_input_inertia_kg_m2;
+  front_spider_inertia_kg_m2_ =
+      2.0 * p.front_side_gear_inertia_kg_m2 + p.front_spider_inertia_kg_m2;
+  rear_spider_inertia_kg_m2_ = 2.0 * p.rear_side_gear_inertia_kg_m2 + p.rear_spider_inertia_kg_m2;
+  jac_y_ = Eigen::VectorXd::Zero(size_);
+  jac_f0_ = Eigen::VectorXd::Zero(size_);
+  jac_f1_ = Eigen::VectorXd::Zero(size_);
+  SetInputs(DrivelineInputs{});
+}
+
+void DrivelineModel::SetInputs(const DrivelineInputs& inputs) {
+  inputs_ = inputs;
+  inputs_.throttle = std::clamp(inputs.throttle, 0.0, 1.0);
+  torque_fraction_ = Interpolate(params_.throttle_map, inputs_.throttle);
+}
+
+double DrivelineModel::EngineTorqueFromFraction_Nm(double w_e, double fraction) const {
+  const DrivelineParams& p = params_;
+  // closed-throttle drag, regularised through zero speed
+  const double drag_Nm =
+      -(p.engine_drag_torque_Nm * std::tanh(w_e / p.engine_drag_smoothing_speed_rad_s) +
+        p.engine_drag_slope_Nm_s_rad * w_e);
+  // smooth fuel cut at the rev limit
+  const double cut = 0.5 * (1.0 - std::tanh((w_e - p.rev_limit_rad_s) / p.rev_limit_band_rad_s));
+  return drag_Nm + cut * fraction * (Interpolate(p.full_load_torque_Nm, w_e) - drag_Nm);
+}
+
+double DrivelineModel::EngineTorque_Nm(double engine_speed_rad_s, double throttle) const {
+  return EngineTorqueFromFraction_Nm(
+      engine_speed_rad_s, Interpolate(params_.throttle_map, std::clamp(throttle, 0.0, 1.0)));
+}
+
+void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double torque_fraction,
+                             double* ydot, DrivelineOutputs* out) const {
+  const DrivelineParams& p = params_;
+  // engine and engine clutch: spring-damper whose twist slips away past the capacity
+  const double w_e = y[kEngineSpeed];
+  const double w_fc = y[kFrontCarrierSpeed];
+  const double w_rc = y[kRearCarrierSpeed];
+  const double engine_Nm = EngineTorqueFromFraction_Nm(w_e, torque_fraction);
+  const double w_gi = i_gf_ * w_fc;
+  const double clutch_rel_rad_s = w_e - w_gi;
+  const double clutch_Nm =
+      p.clutch_stiffness_Nm_rad * y[kClutchTwist] + p.clutch_damping_Nm_s_rad * clutch_rel_rad_s;
+  const double clutch_slip_rad_s =
+      (clutch_Nm - std::clamp(clutch_Nm, -p.clutch_capacity_Nm, p.clutch_capacity_Nm)) /
+      p.clutch_slip_damping_Nm_s_rad;
+
+  // side gears, half-shafts, wheels and transient tyre slip
+  const std::array<double, 4> side_rad_s{w_fc + y[kFrontSpiderSpeed], w_fc - y[kFrontSpiderSpeed],
+                                         w_rc + y[kRearSpiderSpeed], w_rc - y[kRearSpiderSpeed]};
+  std::array<double, 4> halfshaft_Nm{};
+  for (int i = 0; i < 4; ++i) {
+    const bool front = i < kRL;
+    const TyreModel& tyre = front ? front_tyre_ : rear_tyre_;
+    const WheelGround& g = in.ground[static_cast<std::size_t>(i)];
+    const double w_w = y[kWheelSpeed + i];
+    const double twist_rate_rad_s = side_rad_s[static_cast<std::size_t>(i)] - w_w;
+    const double k_h =
+        front ? p.front_halfshaft_stiffness_Nm_rad : p.rear_halfshaft_stiffness_Nm_rad;
+    const double d_h =
+        front ? p.front_halfshaft_damping_Nm_s_rad : p.rear_halfshaft_damping_Nm_s_rad;
+    const double t_h = k_h * y[kHalfshaftTwist + i] + d_h * twist_rate_rad_s;
+    halfshaft_Nm[static_cast<std::size_t>(i)] = t_h;
+    const double re_m = tyre.EffectiveRollingRadius_m(g.fz_N);
+    const double rl_m = g.loaded_radius_m > 0.0 ? g.loaded_radius_m : re_m;
+    // the transient lateral slip state is tan α' (tyres/transient_slip.h)
+    TyreInput tin;
+    tin.fz_N = g.fz_N;
+    tin.kappa = y[kSlipRatio + i];
+    tin.alpha_rad = std::atan(y[kSlipAngle + i]);
+    tin.vx_m_s = g.vx_m_s;
+    tin.mu_road = g.mu_road;
+    const TyreForces f = tyre.Forces(tin);
+    if (ydot) {
+      const double sigma_kappa_m =
+          std::max(tyre.LongitudinalRelaxationLength_m(g.fz_N), kMinRelaxationLength_m);
+      const double sigma_alpha_m =
+          std::max(tyre.LateralRelaxationLength_m(g.fz_N), kMinRelaxationLength_m);
+      const SlipRates rates =
+          TransientSlipRates(y[kSlipRatio + i], y[kSlipAngle + i], g.vx_m_s, g.vy_m_s, w_w, re_m,
+                             sigma_kappa_m, sigma_alpha_m, p.slip_low_speed_m_s);
+      const double j_w = front ? p.front_wheel_inertia_kg_m2 : p.rear_wheel_inertia_kg_m2;
+      const double brake_Nm = in.brake_torque_Nm[static_cast<std::size_t>(i)] *
+                              std::tanh(w_w / p.brake_smoothing_speed_rad_s);
+      ydot[kHalfshaftTwist + i] = twist_rate_rad_s;
+      ydot[kWheelSpeed + i] = (t_h - f.fx_N * rl_m - brake_Nm) / j_w;
+      ydot[kSlipRatio + i] = rates.dkappa_dt;
+      ydot[kSlipAngle + i] = rates.dalpha_dt;
+    }
+    if (out) {
+      out->tyre[static_cast<std::size_t>(i)] = f;
+      out->wheel_speed_rad_s[static_cast<std::size_t>(i)] = w_w;
+      out->slip_ratio[static_cast<std::size_t>(i)] = tin.kappa;
+      out->slip_angle_rad[static_cast<std::size_t>(i)] = tin.alpha_rad;
+      out->rolling_radius_m[static_cast<std::size_t>(i)] = re_m;
+    }
+  }
+
+  // propshaft and centre coupling
+  const double w_pf = i_a_ * w_fc;
+  const double w_co = i_r_ * w_rc;
+  const double w_ci = has_coupling_input_ ? y[kCouplingInputSpeed] : w_co;
+  const double prop_rate_rad_s = w_pf - w_ci;
+  const double prop_Nm = p.propshaft_stiffness_Nm_rad * y[kPropshaftTwist] +
+                         p.propshaft_damping_Nm_s_rad * prop_rate_rad_s;
+  const double slip_rad_s = w_ci - w_co;
+  double coupling_Nm = 0.0;
+  switch (p.coupling_type) {
+    case CouplingType::kHaldex:
+      coupling_Nm = clutch_.Torque_Nm(y[kPressure], slip_rad_s);
+      break;
+    case CouplingType::kViscous:
+      coupling_Nm = p.viscous_coefficient_Nm_s_rad * slip_rad_s;
+      break;
+    case CouplingType::kOpen:
+    case CouplingType::kLocked:  // the constraint torque, below
+      break;
+  }
+
+  // node balances
+  const double front_axle_Nm = halfshaft_Nm[kFL] + halfshaft_Nm[kFR];
+  const double rear_axle_Nm = halfshaft_Nm[kRL] + halfshaft_Nm[kRR];
+  const double dw_fc =
+      (i_gf_ * clutch_Nm - front_axle_Nm - i_a_ * prop_Nm) / front_node_inertia_kg_m2_;
+  double dw_rc = 0.0;
+  double dw_ci = 0.0;
+  if (has_coupling_input_) {
+    dw_ci = (prop_Nm - coupling_Nm) / coupling_input_inertia_kg_m2_;
+    dw_rc = (i_r_ * coupling_Nm - rear_axle_Nm) / rear_node_inertia_kg_m2_;
+  } else {
+    dw_rc = (i_r_ * prop_Nm - rear_axle_Nm) /
+            (rear_node_inertia_kg_m2_ + coupling_input_inertia_kg_m2_ * i_r_ * i_r_);
+    coupling_Nm = prop_Nm - coupling_input_inertia_kg_m2_ * i_r_ * dw_rc;
+  }
+
+  if (ydot) {
+    ydot[kEngineSpeed] = (engine_Nm - clutch_Nm) / p.engine_inertia_kg_m2;
+    ydot[kClutchTwist] = clutch_rel_rad_s - clutch_slip_rad_s;
+    ydot[kFrontCarrierSpeed] = dw_fc;
+    ydot[kFrontSpiderSpeed] = (halfshaft_Nm[kFR] - halfshaft_Nm[kFL]) / front_spider_inertia_kg_m2_;
+    ydot[kPropshaftTwist] = prop_rate_rad_s;
+    ydot[kRearCarrierSpeed] = dw_rc;
+    ydot[kRearSpiderSpeed] = (halfshaft_Nm[kRR] - halfshaft_Nm[kRL]) / rear_spider_inertia_kg_m2_;
+    if (has_coupling_input_) ydot[kCouplingInputSpeed] = dw_ci;
+    if (haldex_) {
+      // the bench's hydraulics (sim/bench_simulation.cc), driven by the coupling slip
+      const double q_m3_s = pump_.Flow_m3_s(slip_rad_s, y[kPumpPhase]);
+      ydot[kPressure] =
+          circuit_.PressureRate_Pa_s(y[kPressure], q_m3_s, in.valve_stiffness_Pa_s_m3);
+      ydot[kPressureMax] = circuit_.PressureRate_Pa_s(y[kPressureMax], q_m3_s, kShut);
+      ydot[kPumpPhase] = slip_rad_s;
+    }
+  }
+  if (out) {
+    out->engine_speed_rad_s = w_e;
+    out->engine_torque_Nm = engine_Nm;
+    out->front_axle_torque_Nm = front_axle_Nm;
+    out->rear_axle_torque_Nm = rear_axle_Nm;
+    out->coupling_torque_Nm = coupling_Nm;
+    out->coupling_slip_rad_s = slip_rad_s;
+    out->pressure_Pa = haldex_ ? y[kPressure] : 0.0;
+    out->pressure_max_Pa = haldex_ ? y[kPressureMax] : 0.0;
+    out->clutch_torque_Nm = clutch_Nm;
+    out->clutch_slip_rad_s = clutch_slip_rad_s;
+    out->gearbox_input_speed_rad_s = w_gi;
+    out->front_carrier_speed_rad_s = w_fc;
+    out->rear_carrier_speed_rad_s = w_rc;
+    out->propshaft_front_speed_rad_s = w_pf;
+    out->coupling_input_speed_rad_s = w_ci;
+    out->coupling_output_speed_rad_s = w_co;
+    out->propshaft_torque_Nm = prop_Nm;
+    out->side_gear_speed_rad_s = side_rad_s;
+    out->halfshaft_torque_Nm = halfshaft_Nm;
+  }
+}
+
+void DrivelineModel::Rhs(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         Eigen::Ref<Eigen::VectorXd> ydot) {
+  Compute(y.data(), inputs_, torque_fraction_, ydot.data(), nullptr);
+}
+
+double DrivelineModel::TypicalMagnitude(int index) const {
+  // the size a state has when it matters: the scale of a finite-difference step
+  if (index == kEngineSpeed) return 100.0;
+  if (index == kClutchTwist || index == kPropshaftTwist) return 1e-2;
+  if (index >= kHalfshaftTwist && index < kWheelSpeed) return 1e-2;
+  if (index >= kSlipRatio && index < kCoreStates) return 1e-2;
+  if (index == kPressure || index == kPressureMax) return 1e6;
+  if (index == kPumpPhase) return 1.0;
+  return 10.0;  // shaft and wheel speeds [rad/s]
+}
+
+void DrivelineModel::Jacobian(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& y,
+                              Eigen::Ref<Eigen::MatrixXd> jac) {
+  jac_y_ = y;
+  Compute(jac_y_.data(), inputs_, torque_fraction_, jac_f0_.data(), nullptr);
+  for (int j = 0; j < size_; ++j) {
+    const double y_j = y[j];
+    jac_y_[j] = y_j + kSqrtEps * std::max(std::abs(y_j), TypicalMagnitude(j));
+    const double step = jac_y_[j] - y_j;  // the step actually taken in floating point
+    Compute(jac_y_.data(), inputs_, torque_fraction_, jac_f1_.data(), nullptr);
+    jac.col(j) = (jac_f1_ - jac_f0_) / step;
+    jac_y_[j] = y_j;
+  }
+}
+
+DrivelineOutputs DrivelineModel::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const {
+  DrivelineOutputs out;
+  Compute(y.data(), inputs_, torque_fraction_, nullptr, &out);
+  return out;
+}
+
+Eigen::VectorXd DrivelineModel::DefaultAbsoluteTolerance() const {
+  Eigen::VectorXd atol = Eigen::VectorXd::Constant(size_, 1e-6);  // speeds [rad/s]
+  atol[kClutchTwist] = 1e-9;
+  atol[kPropshaftTwist] = 1e-9;
+  atol.segment(kHalfshaftTwist, 4).setConstant(1e-9);  // 6 µNm at 6e3 Nm/rad
+  atol.segment(kSlipRatio, 8).setConstant(1e-9);
+  if (haldex_) {
+    atol[kPressure] = 1.0;
+    atol[kPressureMax] = 1.0;
+    atol[kPumpPhase] = 1e-6;  // only the ripple phase: far below one ripple period
+  }
+  return atol;
+}
+
+Eigen::VectorXd DrivelineModel::SteadyRollingState(double vehicle_speed_m_s,
+                                                   double drive_force_N) const {
+  DrivelineInputs in = inputs_;
+  for (WheelGround& g : in.ground) {
+    g.vx_m_s = vehicle_speed_m_s;
+    g.vy_m_s = 0.0;
+  }
+  return SolveSteadyState(in, drive_force_N).state;
+}
+
+DrivelineSteadyState DrivelineModel::SolveSteadyState(const DrivelineInputs& inputs,
+                                                      double drive_force_N) const {
+  const DrivelineParams& p = params_;
+  // unknowns: every mechanical and slip state, then the torque fraction f
+  const int m = has_coupling_input_ ? kCoreStates + 1 : kCoreStates;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(size_);
+  Eigen::VectorXd ydot = Eigen::VectorXd::Zero(size_);
+  if (haldex_) {
+    y[kPressure] = coupling_params_.feed_pressure_Pa;
+    y[kPressureMax] = coupling_params_.feed_pressure_Pa;
+  }
+  // guess: free rolling, the drive shared by the front wheels
+  std::array<double, 4> w{};
+  double re_front_m = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const WheelGround& g = inputs.ground[static_cast<std::size_t>(i)];
+    const TyreModel& tyre = i < kRL ? front_tyre_ : rear_tyre_;
+    const double re_m = tyre.EffectiveRollingRadius_m(g.fz_N);
+    if (i < kRL) re_front_m += 0.5 * re_m;
+    w[static_cast<std::size_t>(i)] = g.vx_m_s / re_m;
+    y[kWheelSpeed + i] = g.vx_m_s / re_m;
+    y[kSlipAngle + i] = -g.vy_m_s / RegularisedSpeed_m_s(g.vx_m_s, p.slip_low_speed_m_s);
+    if (i < kRL) {
+      y[kHalfshaftTwist + i] = 0.5 * drive_force_N * re_m / p.front_halfshaft_stiffness_Nm_rad;
+    }
+  }
+  y[kFrontCarrierSpeed] = 0.5 * (w[kFL] + w[kFR]);
+  y[kFrontSpiderSpeed] = 0.5 * (w[kFL] - w[kFR]);
+  y[kRearCarrierSpeed] = 0.5 * (w[kRL] + w[kRR]);
+  y[kRearSpiderSpeed] = 0.5 * (w[kRL] - w[kRR]);
+  y[kEngineSpeed] = i_gf_ * y[kFrontCarrierSpeed];
+  y[kClutchTwist] = drive_force_N * re_front_m / i_gf_ / p.clutch_stiffness_Nm_rad;
+  if (has_coupling_input_) y[kCouplingInputSpeed] = i_a_ * y[kFrontCarrierSpeed];
+
+  Eigen::VectorXd x(m + 1);
+  x.head(m) = y.head(m);
+  x[m] = 0.5;
+  Eigen::VectorXd scale(m + 1);
+  for (int j = 0; j < m; ++j) scale[j] = std::max(std::abs(x[j]), TypicalMagnitude(j));
+  scale[m] = 1.0;
+
+  DrivelineOutputs out;
+  auto residual = [&](const Eigen::VectorXd& xs, Eigen::VectorXd& r) {
+    y.head(m) = xs.head(m);
+    Compute(y.data(), inputs, xs[m], ydot.data(), &out);
+    r.head(m) = ydot.head(m);
+    double force_N = 0.0;
+    for (const TyreForces& f : out.tyre) force_N += f.fx_N;
+    r[m] = force_N - drive_force_N;
+  };
+
+  Eigen::VectorXd r(m + 1), r_trial(m + 1), x_trial(m + 1), dx(m + 1);
+  Eigen::MatrixXd jac(m + 1, m + 1);
+  Eigen::VectorXd weight;  // row weights: residual in units of scaled unknowns
+  constexpr int kMaxIterations = 50;
+  constexpr double kStepTolerance = 1e-11;  // converged: every |Δx_j| below 1e-11 of its scale
+  residual(x, r);
+  int iteration = 0;
+  bool converged = false;
+  for (; iteration < kMaxIterations && !converged; ++iteration) {
+    for (int j = 0; j <= m; ++j) {
+      x_trial = x;
+      x_trial[j] += kSqrtEps * std::max(std::abs(x[j]), scale[j]);
+      residual(x_trial, r_trial);
+      jac.col(j) = (r_trial - r) / (x_trial[j] - x[j]);
+    }
+    if (weight.size() == 0) {
+      weight = ((jac.cwiseAbs() * scale).array() + std::numeric_limits<double>::min()).inverse();
+    }
+    dx = jac.partialPivLu().solve(-r);
+    // damped Newton: halve the step until the weighted residual decreases
+    const double norm = (weight.cwiseProduct(r)).norm();
+    double lambda = 1.0;
+    for (int halving = 0; halving < 20; ++halving, lambda *= 0.5) {
+      x_trial = x + lambda * dx;
+      residual(x_trial, r_trial);
+      if ((weight.cwiseProduct(r_trial)).norm() < norm || norm == 0.0) break;
+    }
+    x = x_trial;
+    r = r_trial;
+    converged = (dx.cwiseQuotient(scale)).cwiseAbs().maxCoeff() * lambda < kStepTolerance ||
+                (weight.cwiseProduct(r)).norm() == 0.0;
+  }
+  if (!converged || !x.allFinite()) {
+    throw SimulationError("driveline steady state: Newton did not converge in " +
+                          std::to_string(kMaxIterations) + " iterations (drive force " +
+                          std::to_string(drive_force_N) + " N)");
+  }
+  const double fraction = x[m];
+  y.head(m) = x.head(m);
+  constexpr double kFractionSlack = 1e-9;
+  if (fraction < -kFractionSlack || fraction > 1.0 + kFractionSlack) {
+    throw SimulationError("driveline steady state: drive force " + std::to_string(drive_force_N) +
+                          " N needs " + std::to_string(fraction * 100.0) +
+                          " % of the engine's range between drag and full load " + "at " +
+                          std::to_string(y[kEngineSpeed] * 30.0 / std::numbers::pi) +
+                          " rpm in gear " + std::to_string(p.gear));
+  }
+  DrivelineSteadyState s;
+  s.state = y;
+  s.throttle = InterpolateInverse(p.throttle_map, std::clamp(fraction, 0.0, 1.0));
+  s.engine_torque_Nm = EngineTorqueFromFraction_Nm(y[kEngineSpeed], fraction);
+  s.newton_iterations = iteration;
+  return s;
+}
+
+}  // namespace awdsim

@@ -1,0 +1,208 @@
+#pragma once
+/// @file
+/// DrivelineModel: the front-wheel-drive-based AWD driveline of the thesis's Volvo V70 AWD
+/// (thesis ch. 3.1, 4) with its centre coupling, as one stiff ODE system for CvodeSolver.
+///
+///   engine ─clutch(spring-damper, slip limit)─ gearbox i_g ─ front final drive i_f
+///     └► front open differential ─ half-shafts k_h ─ front wheels ─ tyres
+///     └► angle gear i_a ─ propshaft k_p ─ coupling ─ rear final drive i_r = i_a·(1 + ε)
+///                                            └► rear open differential ─ half-shafts ─ wheels
+///
+/// Rigid gear meshes are eliminated: the engine-side half of the clutch is the engine, the
+/// gearbox input, the front carrier, the angle gear and the propshaft's front end form one
+/// node at front carrier speed ω_fc; the coupling output, rear pinion and rear carrier one node
+/// at ω_rc. Governing equations (T_h = k_h·φ_h + d_h·dφ_h/dt, T_p likewise, ratios as in
+/// driveline_params.h, all lossless):
+///
+///   J_e·dω_e/dt   = T_e(ω_e, u) − T_cl
+///   dφ_cl/dt      = ω_e − i_gf·ω_fc − s_cl(T_cl),   T_cl = k_cl·φ_cl + d_cl·(ω_e − i_gf·ω_fc)
+///   J_F·dω_fc/dt  = i_gf·T_cl − T_hFL − T_hFR − i_a·T_p,
+///                   J_F = J_fc + 2·J_sg + J_gi·i_gf² + J_ag·i_a²
+///   J_Δ·dΔ_f/dt   = T_hFR − T_hFL,   J_Δ = 2·J_sg + J_sp;  side gears ω_fc ± Δ_f
+///   dφ_p/dt       = i_a·ω_fc − ω_ci
+///   J_ci·dω_ci/dt = T_p − T_c,       J_ci = J_p + J_cin     (not for `locked`)
+///   J_R·dω_rc/dt  = i_r·T_c − T_hRL − T_hRR,  J_R = J_rc + 2·J_sg + J_cout·i_r²
+///   J_Δ·dΔ_r/dt   = T_hRR − T_hRL
+///   dφ_h/dt       = ω_side − ω_w
+///   J_w·dω_w/dt   = T_h − F_x·R_l − T_b·tanh(ω_w/ω_b)
+///   σ_κ·dκ'/dt + V_r·κ' = ω·R_e − V_x,  σ_α·dα'/dt + V_r·α' = −V_y  (tyres/transient_slip.h,
+///                   α' = tan of the transient slip angle); F_x, F_y = TyreModel(κ', atan α')
+///
+/// Coupling torque T_c by type, slip ω = ω_ci − i_r·ω_rc: `haldex` T_c = ClutchPack(p, ω) with
+/// dp/dt = c·(k·|ω|·(1 + ripple) − (p − p_f)/δ ...) (HydraulicCircuit, exactly as
+/// sim/bench_simulation.cc), p_max the same with the valve shut, dθ/dt = ω; `viscous`
+/// T_c = c_v·ω; `open` T_c = 0; `locked` ω_ci ≡ i_r·ω_rc (merged inertia J_R + J_ci·i_r²,
+/// T_c the constraint torque).
+///
+/// Reads (held by the master over a macro step, SetInputs): throttle, brake torques, valve
+/// stiffness δ, per wheel the wheel-centre velocity, load and road friction.
+/// Writes: state derivatives; Evaluate() gives torques, speeds, slips and tyre forces.
+/// Sign conventions: speeds > 0 driving forward; T_c > 0 delivered to the rear; F_x > 0 forward.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "coupling/clutch_pack.h"
+#include "coupling/coupling_params.h"
+#include "coupling/differential_pump.h"
+#include "coupling/hydraulic_circuit.h"
+#include "driveline/driveline_params.h"
+#include "numerics/cvode_solver.h"
+#include "tyres/tyre_model.h"
+
+namespace awdsim {
+
+/// Wheel order in every per-wheel array (plain ints: they offset DrivelineState indices).
+inline constexpr int kFL = 0;  ///< front left
+inline constexpr int kFR = 1;  ///< front right
+inline constexpr int kRL = 2;  ///< rear left
+inline constexpr int kRR = 3;  ///< rear right
+
+/// State layout. Twists are states (not absolute angles), so the vector stays bounded.
+/// Size: 23 (`locked`), 24 (`open`, `viscous`), 27 (`haldex`).
+enum DrivelineState : int {
+  kEngineSpeed = 0,          ///< ω_e [rad/s]
+  kClutchTwist = 1,          ///< φ_cl [rad], engine side ahead of gearbox input
+  kFrontCarrierSpeed = 2,    ///< ω_fc [rad/s]
+  kFrontSpiderSpeed = 3,     ///< Δ_f [rad/s]: left side gear ω_fc + Δ_f, right ω_fc − Δ_f
+  kPropshaftTwist = 4,       ///< φ_p [rad], front end ahead of coupling input
+  kRearCarrierSpeed = 5,     ///< ω_rc [rad/s]
+  kRearSpiderSpeed = 6,      ///< Δ_r [rad/s]
+  kHalfshaftTwist = 7,       ///< + Wheel: φ_h [rad], side gear ahead of wheel
+  kWheelSpeed = 11,          ///< + Wheel: ω_w [rad/s]
+  kSlipRatio = 15,           ///< + Wheel: transient κ' [-]
+  kSlipAngle = 19,           ///< + Wheel: transient lateral slip α' = tan α [-]
+  kCoreStates = 23,          ///< states of every coupling type
+  kCouplingInputSpeed = 23,  ///< ω_ci [rad/s]: propshaft rear end (all but `locked`)
+  kPressure = 24,            ///< p [Pa] (`haldex`)
+  kPressureMax = 25,         ///< p_max [Pa]: valve shut, control authority (`haldex`)
+  kPumpPhase = 26,           ///< θ [rad] = ∫ω dt, the pump ripple phase (`haldex`)
+  kMaxStates = 27,
+};
+
+/// One wheel's contact with the ground, held over a macro step.
+struct WheelGround {
+  double vx_m_s{0.0};   ///< wheel-centre velocity along the wheel heading [m/s]
+  double vy_m_s{0.0};   ///< wheel-centre velocity to the left of the heading [m/s]
+  double fz_N{0.0};     ///< vertical load, >= 0 [N]
+  double mu_road{1.0};  ///< road friction relative to the tyre file's surface, > 0
+  /// loaded radius R_l [m], the lever of F_x about the wheel centre (from the suspension's
+  /// wheel-centre height); <= 0 uses the tyre's effective rolling radius R_e
+  double loaded_radius_m{0.0};
+};
+
+/// Inputs held by the master between macro steps (the right-hand side is smooth in between;
+/// CvodeSolver::Reinit where they change).
+struct DrivelineInputs {
+  double throttle{0.0};                     ///< accelerator [-], [0, 1]
+  std::array<double, 4> brake_torque_Nm{};  ///< brake torque per wheel, >= 0 [Nm]
+  double valve_stiffness_Pa_s_m3{1.0e11};   ///< δ of the Haldex throttle valve, > 0
+  std::array<WheelGround, 4> ground{};      ///< per wheel, order FL, FR, RL, RR
+};
+
+/// Quantities at a state, for logging and for the chassis.
+struct DrivelineOutputs {
+  double engine_speed_rad_s{0.0};
+  double engine_torque_Nm{0.0};      ///< T_e(ω_e, throttle) incl. drag and rev limit
+  double front_axle_torque_Nm{0.0};  ///< T_hFL + T_hFR
+  double rear_axle_torque_Nm{0.0};   ///< T_hRL + T_hRR
+  double coupling_torque_Nm{0.0};    ///< T_c, to the rear (at propshaft speed)
+  double coupling_slip_rad_s{0.0};   ///< ω_ci − i_r·ω_rc (0 when `locked`)
+  double pressure_Pa{0.0};           ///< p (`haldex`; 0 for the other types)
+  double pressure_max_Pa{0.0};       ///< p_max (`haldex`; 0 for the other types)
+  std::array<double, 4> wheel_speed_rad_s{};
+  std::array<double, 4> slip_ratio{};      ///< transient κ'
+  std::array<double, 4> slip_angle_rad{};  ///< transient slip angle atan(α') [rad]
+  std::array<TyreForces, 4> tyre{};
+  // details for tests and diagnostics
+  double clutch_torque_Nm{0.0};             ///< T_cl, engine clutch
+  double clutch_slip_rad_s{0.0};            ///< s_cl: slip of the engine clutch past T_cap
+  double gearbox_input_speed_rad_s{0.0};    ///< i_gf·ω_fc
+  double front_carrier_speed_rad_s{0.0};    ///< ω_fc
+  double rear_carrier_speed_rad_s{0.0};     ///< ω_rc
+  double propshaft_front_speed_rad_s{0.0};  ///< i_a·ω_fc
+  double coupling_input_speed_rad_s{0.0};   ///< ω_ci
+  double coupling_output_speed_rad_s{0.0};  ///< i_r·ω_rc
+  double propshaft_torque_Nm{0.0};          ///< T_p
+  std::array<double, 4> side_gear_speed_rad_s{};
+  std::array<double, 4> halfshaft_torque_Nm{};  ///< T_h, side gear to wheel
+  std::array<double, 4> rolling_radius_m{};     ///< R_e used for the slip
+};
+
+/// An equilibrium: all speeds constant, twists steady, tyres in steady slip.
+struct DrivelineSteadyState {
+  Eigen::VectorXd state;  ///< the state vector (pressure states at p_f, θ = 0)
+  double throttle{0.0};   ///< the accelerator that holds it [-]
+  double engine_torque_Nm{0.0};
+  int newton_iterations{0};
+};
+
+class DrivelineModel final : public OdeSystem {
+ public:
+  /// Validates p, copies both parameter sets; the tyres must outlive the model.
+  DrivelineModel(const DrivelineParams& p, const CouplingParams& coupling, const TyreModel& front,
+                 const TyreModel& rear);
+
+  int Size() const override { return size_; }
+  void Rhs(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+           Eigen::Ref<Eigen::VectorXd> ydot) override;
+  /// Forward differences of Rhs, step sqrt(eps)·max(|y_j|, typical_j) per column.
+  void Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                Eigen::Ref<Eigen::MatrixXd> jac) override;
+
+  /// Held inputs for the next interval (throttle clamped to [0, 1]).
+  void SetInputs(const DrivelineInputs& inputs);
+  const DrivelineInputs& inputs() const { return inputs_; }
+
+  /// Outputs at state y with the held inputs. Allocates nothing.
+  DrivelineOutputs Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const;
+
+  /// Rolling at vehicle_speed_m_s straight ahead (every wheel V_x = v, V_y = 0, loads and
+  /// friction from the held inputs) with total tyre drive force drive_force_N: the
+  /// equilibrium of SolveSteadyState. Throws SimulationError if the engine cannot hold it.
+  Eigen::VectorXd SteadyRollingState(double vehicle_speed_m_s, double drive_force_N) const;
+
+  /// Equilibrium for the given ground inputs (brakes and valve as given, throttle solved):
+  /// Rhs = 0 for every mechanical and slip state, Σ F_x = drive_force_N, coupling pressure
+  /// states at p_f (open, θ = 0; their own rates are not zero). Newton with a finite-
+  /// difference Jacobian from the free-rolling guess; throws SimulationError if the required
+  /// engine torque is outside [drag, full load] or Newton does not converge.
+  DrivelineSteadyState SolveSteadyState(const DrivelineInputs& inputs, double drive_force_N) const;
+
+  /// Suggested CVODE absolute tolerances per state (1e-6 rad/s, 1e-9 rad, 1e-9 slip, 1 Pa).
+  Eigen::VectorXd DefaultAbsoluteTolerance() const;
+
+  /// Engine torque T_e [Nm] at speed ω_e and throttle u, incl. drag and rev limiter.
+  double EngineTorque_Nm(double engine_speed_rad_s, double throttle) const;
+
+  const DrivelineParams& params() const { return params_; }
+
+ private:
+  // the whole model: ydot (may be null) and outputs (may be null) at y, inputs, torque
+  // fraction f = throttle map(u)
+  void Compute(const double* y, const DrivelineInputs& in, double torque_fraction, double* ydot,
+               DrivelineOutputs* out) const;
+  double EngineTorqueFromFraction_Nm(double engine_speed_rad_s, double torque_fraction) const;
+  double TypicalMagnitude(int index) const;
+
+  DrivelineParams params_;
+  CouplingParams coupling_params_;
+  const TyreModel& front_tyre_;
+  const TyreModel& rear_tyre_;
+  DifferentialPump pump_;
+  HydraulicCircuit circuit_;
+  ClutchPack clutch_;
+  int size_;
+  bool has_coupling_input_;  // every type but locked
+  bool haldex_;
+  // reflected inertias and ratios, fixed after construction
+  double i_gf_, i_a_, i_r_;
+  double front_node_inertia_kg_m2_, rear_node_inertia_kg_m2_, coupling_input_inertia_kg_m2_;
+  double front_spider_inertia_kg_m2_, rear_spider_inertia_kg_m2_;
+  DrivelineInputs inputs_;
+  double torque_fraction_{0.0};  // throttle map(inputs_.throttle)
+  // Jacobian scratch, allocated once
+  Eigen::VectorXd jac_y_, jac_f0_, jac_f1_;
+};
+
+}  // namespace awdsim
