@@ -4,15 +4,18 @@ project(awdsim VERSION 0.1.0 LANGUAGES C CXX)
 # awdsim: co-simulation of an AWD car with a Haldex limited-slip coupling.
 # The libraries below are listed in dependency order; each may only link the ones above it.
 #   awdsim_common       error types, schedules, small numeric helpers (no third-party deps)
+#   awdsim_vehicle      the chassis in ODE, the road, steering      (common; tyres/tyre_model.h)
 #   awdsim_numerics     RAII wrapper around SUNDIALS CVODE
 #   awdsim_coupling     hydraulic coupling, valve, clutch, sensor chain      (common)
+#   awdsim_tyres        Magic Formula tyre, .tir files, transient slip      (common)
+#   awdsim_driveline    engine to wheels with the coupling, one CVODE state (coupling, tyres, numerics)
 #   awdsim_controllers  ECU-side controllers; see only ECU signals          (common)
 #   awdsim_metrics      step-response metrics of logged signals              (common)
 #   awdsim_output       CSV/JSON writers, atomic output folders              (common)
 #   awdsim_scenarios    strict YAML scenario loader and field registry      (coupling, controllers)
 #   awdsim_sim          co-simulation master, signal log, output writers    (all of the above)
 #   awdsim              the command line                                    (sim, CLI11)
-# vehicle/ (ODE), driveline/ and tyres/ join this chain with the car (issue 3).
+# The car's co-simulation master (vehicle + driveline + tyres) is next (issue 3).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,8 +46,11 @@ if(AWDSIM_BUILD_TESTS)
 endif()
 
 add_subdirectory(common)
+add_subdirectory(vehicle)
 add_subdirectory(numerics)
 add_subdirectory(coupling)
+add_subdirectory(tyres)
+add_subdirectory(driveline)
 add_subdirectory(controllers)
 add_subdirectory(metrics)
 add_subdirectory(output)

@@ -1,5 +1,5 @@
 add_executable(awdsim main.cc)
-target_link_libraries(awdsim PRIVATE awdsim_sim CLI11::CLI11 awdsim_warnings)
+target_link_libraries(awdsim PRIVATE awdsim_sim awdsim_tyres CLI11::CLI11 awdsim_warnings)
 target_compile_definitions(awdsim PRIVATE
   AWDSIM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/awdsim_plot.py")
 # the executable lands in the build root so that scripts can call build/awdsim

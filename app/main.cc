@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
 #include "sim/run_scenario.h"
+#include "tyres/magic_formula_tyre.h"
+#include "tyres/tir_file.h"
+#include "tyres/tyre_grid.h"
 
 namespace {
 
@@ -40,6 +44,7 @@ constexpr const char* kFooter =
     "  awdsim check scenarios/bench/pi_10rpm.yaml --set controller.gain_s_m3=5e5\n"
     "  awdsim keys            # every scenario key with unit, default, range and meaning\n"
     "  awdsim plot out/bench_pi_10rpm   # the thesis's figures of a run, as PNG\n"
+    "  awdsim tyre tyres/data/TNO_car205_60R15.tir --fz-N 2000,4000,6000 --kappa=-0.2:0.2:41\n"
     "\nExit codes: 0 success, 2 bad input (the message names file, line, column and key),\n"
     "1 simulation failure (solver or non-finite state; nothing is written).\n";
 
@@ -69,6 +74,29 @@ int RunPlotScript(const std::string& run_dir, const std::string& out) {
     return kExitBadInput;
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : kExitSimulationFailure;
+}
+
+// awdsim tyre: the steady-state characteristics of a .tir file over a grid, as CSV
+int RunTyreGrid(const std::string& tir_path, const std::string& fz_spec,
+                const std::string& kappa_spec, const std::string& alpha_spec, double mu_road,
+                const std::string& out) {
+  const awdsim::TyreProperties props = awdsim::LoadTirFile(tir_path);
+  const awdsim::MagicFormulaTyre tyre(props);
+  const std::vector<double> fz = fz_spec.empty() ? std::vector<double>{props.fnomin_N}
+                                                 : awdsim::ParseGridSpec(fz_spec, "fz-N");
+  const std::vector<double> kappa = awdsim::ParseGridSpec(kappa_spec, "kappa");
+  const std::vector<double> alpha = awdsim::ParseGridSpec(alpha_spec, "alpha-rad");
+  const std::string csv = awdsim::TyreGridCsv(tyre, fz, kappa, alpha, mu_road);
+  if (out.empty()) {
+    std::fputs(csv.c_str(), stdout);
+    return kExitOk;
+  }
+  awdsim::RunOutputDir dir(std::filesystem::path(out).parent_path().empty()
+                               ? std::filesystem::path(".")
+                               : std::filesystem::path(out).parent_path());
+  dir.Add(std::filesystem::path(out).filename().string(), csv);
+  dir.Commit();
+  return kExitOk;
 }
 
 }  // namespace
@@ -107,6 +135,26 @@ int main(int argc, char** argv) {
   CLI::App* keys = app.add_subcommand(
       "keys", "List every scenario key with its type, unit, default, valid range and meaning.");
 
+  std::string tir_path;
+  std::string fz_spec;
+  std::string kappa_spec = "-0.3:0.3:61";
+  std::string alpha_spec = "0";
+  double mu_road = 1.0;
+  std::string tyre_out;
+  CLI::App* tyre = app.add_subcommand(
+      "tyre",
+      "Write a Magic Formula tyre file's steady-state Fx, Fy and Mz over a grid of loads and\n"
+      "slips as CSV (columns Fz_N,kappa,alpha_rad,Fx_N,Fy_N,Mz_Nm; ISO-W axes, alpha > 0 gives\n"
+      "Fy > 0, i.e. minus TNO's alpha_W) at V_x = LONGVL and zero camber, combined slip.\n"
+      "A grid is a list 'a,b,c' or a range 'start:stop:count'.");
+  tyre->add_option("FILE", tir_path, "tyre property file (.tir, MF 5.2/6.1/6.2)")->required();
+  tyre->add_option("--fz-N", fz_spec, "vertical loads [N] (default: the file's FNOMIN)");
+  tyre->add_option("--kappa", kappa_spec, "longitudinal slip ratios")->capture_default_str();
+  tyre->add_option("--alpha-rad", alpha_spec, "slip angles [rad]")->capture_default_str();
+  tyre->add_option("--mu", mu_road, "road friction relative to the file's test surface, > 0")
+      ->capture_default_str();
+  tyre->add_option("--out", tyre_out, "CSV file to write (default: standard output)");
+
   std::string run_dir;
   std::string plot_out;
   CLI::App* plot = app.add_subcommand(
@@ -130,6 +178,8 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (plot->parsed()) return RunPlotScript(run_dir, plot_out);
+    if (tyre->parsed())
+      return RunTyreGrid(tir_path, fz_spec, kappa_spec, alpha_spec, mu_road, tyre_out);
     const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
     if (check->parsed()) {
       std::fputs(awdsim::DumpResolvedYaml(scenario).c_str(), stdout);

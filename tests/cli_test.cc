@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,35 @@ TEST(Cli, PlotWritesPngOfARunAndRefusesBadFolders) {
   const Result bad = Awdsim("plot " + (dir / "nonexistent").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
+}
+
+// awdsim tyre: the grid as CSV; the point (4 kN, κ = 0.05) is the hand-computed Magic Formula
+// value of tyres/test (3300.76364426 N, MF 6.2 formulas with the file's coefficients).
+TEST(Cli, TyreGridWritesCsvAndRefusesBadSpecs) {
+  const std::string tir = Src("tyres/data/TNO_car205_60R15.tir");
+  Result r = Awdsim("tyre " + tir + " --fz-N 2000,4000 --kappa 0:0.1:3 --alpha-rad 0,0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "Fz_N,kappa,alpha_rad,Fx_N,Fy_N,Mz_Nm");
+  int rows = 0;
+  double fx_at_point = NAN;
+  while (std::getline(lines, line)) {
+    ++rows;
+    double fz, kappa, alpha, fx;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &fz, &kappa, &alpha, &fx), 4) << line;
+    if (fz == 4000 && kappa == 0.05 && alpha == 0) fx_at_point = fx;
+  }
+  EXPECT_EQ(rows, 2 * 3 * 2);
+  // the same closed form evaluated twice in double: 1e-9 relative
+  EXPECT_NEAR(fx_at_point, 3300.76364426, 1e-9 * 3300.8);
+  r = Awdsim("tyre " + tir + " --kappa 0:x:3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--kappa"), std::string::npos) << r.err;
+  r = Awdsim("tyre /nonexistent.tir");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent.tir"), std::string::npos) << r.err;
 }
 
 // A failing run (bad input, or the solver giving up) leaves earlier results untouched.
