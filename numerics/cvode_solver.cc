@@ -22,7 +22,7 @@ Eigen::Map<Eigen::VectorXd> AsEigen(N_Vector v) {
 
 CvodeSolver::CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& y0,
                          const CvodeOptions& options)
-    : system_(system), n_(system->Size()), t_s_(t0_s) {
+    : system_(system), n_(system->Size()), t_s_(t0_s), stop_at_outputs_(options.stop_at_outputs) {
   assert(y0.size() == n_);
   assert(options.absolute_tolerance.size() == n_);
   // one context per simulation: simulations in parallel threads share nothing
@@ -47,6 +47,7 @@ CvodeSolver::CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& 
   Check(CVodeSetMaxNumSteps(cvode_, options.max_steps), "CVodeSetMaxNumSteps");
   if (options.max_step_s > 0.0)
     Check(CVodeSetMaxStep(cvode_, options.max_step_s), "CVodeSetMaxStep");
+  Check(CVodeSetMaxOrd(cvode_, options.max_order), "CVodeSetMaxOrd");
   // kept across CVodeReInit, so every restart starts with this step
   if (options.initial_step_s > 0.0)
     Check(CVodeSetInitStep(cvode_, options.initial_step_s), "CVodeSetInitStep");
@@ -83,6 +84,7 @@ void CvodeSolver::Reinit(double t_s) {
 }
 
 void CvodeSolver::AdvanceTo(double t_out_s) {
+  if (stop_at_outputs_) Check(CVodeSetStopTime(cvode_, t_out_s), "CVodeSetStopTime");
   double t_reached = t_s_;
   Check(CVode(cvode_, t_out_s, y_, &t_reached, CV_NORMAL), "CVode");
   t_s_ = t_out_s;

@@ -13,8 +13,9 @@
 /// caller calls Reinit(t) — at a jump of an input (a new valve stiffness), with the state
 /// interpolated at t. CVODE's history assumes a smooth right-hand side (TOOLCHAIN.md: a jump
 /// inside a running integration fails with -3), and a restart also discards the steps it had
-/// taken beyond t with the old inputs. No stop time is ever set, which also avoids the trap of
-/// a stop time surviving CVodeReInit (TOOLCHAIN.md, -22).
+/// taken beyond t with the old inputs. By default no stop time is set; with stop_at_outputs one
+/// is set before every call (so one set before a CVodeReInit can never be left over, the trap
+/// of TOOLCHAIN.md, -22).
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
@@ -47,6 +48,11 @@ struct CvodeOptions {
   /// first internal step after (re)initialisation; 0 lets CVODE estimate it, which costs
   /// extra right-hand-side evaluations and often a rejected step at every restart
   double initial_step_s{0.0};
+  /// true: never step past an output time (a stop time before every AdvanceTo), for systems
+  /// whose held inputs change a little at every output (the car's chassis velocities), so the
+  /// new inputs apply from exactly that time without a restart
+  bool stop_at_outputs{false};
+  int max_order{5};  ///< BDF order limit, [1, 5] (2: A-stable)
 };
 
 /// Work counters of one integration, for the run summary and health checks.
@@ -101,6 +107,7 @@ class CvodeSolver {
   SUNMatrix matrix_{nullptr};
   SUNLinearSolver linear_solver_{nullptr};
   void* cvode_{nullptr};
+  bool stop_at_outputs_{false};
   mutable std::string last_message_;
 };
 
