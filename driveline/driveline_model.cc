@@ -244,9 +244,9 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
   }
 }
 
-void DrivelineModel::Rhs(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& y,
+void DrivelineModel::Rhs(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
                          Eigen::Ref<Eigen::VectorXd> ydot) {
-  Compute(y.data(), inputs_, torque_fraction_, ydot.data(), nullptr);
+  Compute(y.data(), inputs_.At(t_s), torque_fraction_, ydot.data(), nullptr);
 }
 
 double DrivelineModel::TypicalMagnitude(int index) const {
@@ -260,15 +260,16 @@ double DrivelineModel::TypicalMagnitude(int index) const {
   return 10.0;  // shaft and wheel speeds [rad/s]
 }
 
-void DrivelineModel::Jacobian(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& y,
+void DrivelineModel::Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
                               Eigen::Ref<Eigen::MatrixXd> jac) {
   jac_y_ = y;
-  Compute(jac_y_.data(), inputs_, torque_fraction_, jac_f0_.data(), nullptr);
+  const DrivelineInputs in = inputs_.At(t_s);
+  Compute(jac_y_.data(), in, torque_fraction_, jac_f0_.data(), nullptr);
   for (int j = 0; j < size_; ++j) {
     const double y_j = y[j];
     jac_y_[j] = y_j + kSqrtEps * std::max(std::abs(y_j), TypicalMagnitude(j));
     const double step = jac_y_[j] - y_j;  // the step actually taken in floating point
-    Compute(jac_y_.data(), inputs_, torque_fraction_, jac_f1_.data(), nullptr);
+    Compute(jac_y_.data(), in, torque_fraction_, jac_f1_.data(), nullptr);
     jac.col(j) = (jac_f1_ - jac_f0_) / step;
     jac_y_[j] = y_j;
   }
@@ -277,6 +278,13 @@ void DrivelineModel::Jacobian(double /*t_s*/, const Eigen::Ref<const Eigen::Vect
 DrivelineOutputs DrivelineModel::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const {
   DrivelineOutputs out;
   Compute(y.data(), inputs_, torque_fraction_, nullptr, &out);
+  return out;
+}
+
+DrivelineOutputs DrivelineModel::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y,
+                                          double t_s) const {
+  DrivelineOutputs out;
+  Compute(y.data(), inputs_.At(t_s), torque_fraction_, nullptr, &out);
   return out;
 }
 

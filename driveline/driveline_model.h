@@ -40,6 +40,7 @@
 /// Sign conventions: speeds > 0 driving forward; T_c > 0 delivered to the rear; F_x > 0 forward.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 
 #include "coupling/clutch_pack.h"
@@ -91,13 +92,39 @@ struct WheelGround {
   double loaded_radius_m{0.0};
 };
 
-/// Inputs held by the master between macro steps (the right-hand side is smooth in between;
-/// CvodeSolver::Reinit where they change).
+/// Rates of a wheel's ground data, for a first-order hold across the macro step.
+struct WheelGroundRate {
+  double vx_m_s2{0.0};  ///< d(vx)/dt [m/s²]
+  double vy_m_s2{0.0};  ///< d(vy)/dt [m/s²]
+  double fz_N_s{0.0};   ///< d(fz)/dt [N/s]
+};
+
+/// Inputs set by the master between macro steps (the right-hand side is smooth in between;
+/// CvodeSolver::Reinit where they jump). The ground data follow a first-order hold:
+/// ground(t) = ground + ground_rate·(t − ground_time_s), so that the chassis velocities the
+/// master extrapolates from its last two steps join up continuously at the step boundaries
+/// (to O(h²·jerk)) instead of jumping by O(h·a) every step.
 struct DrivelineInputs {
   double throttle{0.0};                     ///< accelerator [-], [0, 1]
   std::array<double, 4> brake_torque_Nm{};  ///< brake torque per wheel, >= 0 [Nm]
   double valve_stiffness_Pa_s_m3{1.0e11};   ///< δ of the Haldex throttle valve, > 0
-  std::array<WheelGround, 4> ground{};      ///< per wheel, order FL, FR, RL, RR
+  std::array<WheelGround, 4> ground{};      ///< per wheel, order FL, FR, RL, RR, at ground_time_s
+  std::array<WheelGroundRate, 4> ground_rate{};  ///< their rates (zero: held constant)
+  double ground_time_s{0.0};                     ///< the time the ground data are given for
+
+  /// These inputs with the ground data extrapolated to t_s.
+  DrivelineInputs At(double t_s) const {
+    DrivelineInputs in = *this;
+    const double dt = t_s - ground_time_s;
+    for (std::size_t i = 0; i < 4; ++i) {
+      in.ground[i].vx_m_s += ground_rate[i].vx_m_s2 * dt;
+      in.ground[i].vy_m_s += ground_rate[i].vy_m_s2 * dt;
+      in.ground[i].fz_N = std::max(0.0, in.ground[i].fz_N + ground_rate[i].fz_N_s * dt);
+    }
+    in.ground_time_s = t_s;
+    in.ground_rate = {};
+    return in;
+  }
 };
 
 /// Quantities at a state, for logging and for the chassis.
@@ -155,6 +182,8 @@ class DrivelineModel final : public OdeSystem {
   const DrivelineInputs& inputs() const { return inputs_; }
 
   /// Outputs at state y with the held inputs. Allocates nothing.
+  /// Outputs at state y and time t_s (the ground data extrapolated to t_s).
+  DrivelineOutputs Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y, double t_s) const;
   DrivelineOutputs Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const;
 
   /// Rolling at vehicle_speed_m_s straight ahead (every wheel V_x = v, V_y = 0, loads and
