@@ -1,11 +1,12 @@
 # Strict YAML scenario loader and the scenario field registry (the one list of keys).
-# The coupling and controller parameter headers it fills are header-only plain structs.
+# The coupling, controller, vehicle and driveline parameter headers it fills are header-only
+# plain structs: the loader links none of those libraries.
 awdsim_library(awdsim_scenarios
   SOURCES scenario_fields.cc scenario_loader.cc
   DEPS awdsim_common yaml-cpp)
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(scenarios_test
-    SOURCES test/scenario_loader_test.cc test/bad_scenarios_test.cc
+    SOURCES test/scenario_loader_test.cc test/vehicle_scenario_test.cc test/bad_scenarios_test.cc
     DEPS awdsim_scenarios)
 endif()

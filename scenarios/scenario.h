@@ -7,8 +7,13 @@
 #include <cmath>
 #include <string>
 
+#include <array>
+#include <vector>
+
 #include "controllers/controller_params.h"
 #include "coupling/coupling_params.h"
+#include "driveline/driveline_params.h"
+#include "vehicle/vehicle_params.h"
 
 namespace awdsim {
 
@@ -27,6 +32,34 @@ struct BenchParams {
   }
 };
 
+/// The tyres of the car (kind vehicle): one Magic Formula property file for all four wheels.
+struct TyreSetup {
+  /// .tir property file (MF 5.2/6.1/6.2); a relative path is relative to the scenario file;
+  /// empty: the TNO 205/60 R15 (MF 6.2) shipped in tyres/data/
+  std::string file;
+  double rear_radius_scale{1.0};     ///< rear rolling radius × this (worn/odd tyres), [0.9, 1.1]
+  double slip_stiffness_scale{1.0};  ///< LKX multiplier (gravel: 0.5–0.7, PARAMETERS.md), (0, 2]
+};
+
+/// The road (kind vehicle): flat, a surface friction and optional friction patches.
+struct RoadParams {
+  std::string surface{"tarmac"};  ///< tarmac | gravel | wet | snow | ice (μ 1.0/0.6/0.7/0.3/0.1)
+  double mu{NAN};                 ///< road friction; NaN: the surface's, > 0
+  /// patches where the friction differs: rows [x_min_m, x_max_m, y_min_m, y_max_m, mu]
+  std::vector<std::array<double, 5>> patches;
+};
+
+/// The driver (kind vehicle): inputs over time, zero-order hold.
+struct DriverParams {
+  double initial_speed_m_s{NAN};   ///< the car starts rolling straight at this speed, > 0
+  Schedule throttle_schedule;      ///< [time_s, throttle 0..1]; empty: hold the cruise throttle
+  Schedule brake_torque_schedule;  ///< [time_s, brake torque per front wheel, Nm], >= 0
+  /// rear wheel brake torque per front wheel brake torque (brake balance ≈ 70/30), [0, 1]
+  double rear_brake_ratio{0.43};
+  Schedule steer_schedule;      ///< [time_s, steering-wheel angle, rad]
+  double circle_radius_m{NAN};  ///< path follower: hold a circle of this radius (left > 0)
+};
+
 /// CVODE settings for the driveline/coupling state.
 struct SolverParams {
   double relative_tolerance{
@@ -36,6 +69,7 @@ struct SolverParams {
   /// first internal step after each restart (an input jump), (0, step_s]; saves CVODE's own
   /// estimate, which costs extra evaluations and a rejected step at most restarts
   double initial_step_s{1e-5};
+  int max_order{5};  ///< BDF order limit, [1, 5] (2 is A-stable: lightly damped shaft modes)
 };
 
 /// What the run writes.
@@ -47,11 +81,16 @@ struct OutputParams {
 
 struct Scenario {
   std::string name;           ///< run name (output folder out/<name>/), [A-Za-z0-9_.-]+
-  std::string kind{"bench"};  ///< bench (vehicle follows with the car)
+  std::string kind{"bench"};  ///< bench | vehicle
   double duration_s{NAN};     ///< simulated time, > 0
   double step_s{1e-3};        ///< macro step h (thesis rates are multiples of it), > 0
   CouplingParams coupling;
   BenchParams bench;
+  VehicleParams vehicle;
+  DrivelineParams driveline;
+  TyreSetup tyres;
+  RoadParams road;
+  DriverParams driver;
   ControllerParams controller;
   SolverParams solver;
   OutputParams output;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -13,15 +14,24 @@ namespace {
 
 // unit suffixes of key names, longest match first; the unit is read off the key so that the
 // name and the `awdsim keys` column cannot disagree
-constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kUnitSuffixes{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 23> kUnitSuffixes{{
+    {"_Nm_s_rad", "Nm*s/rad"},
     {"_Pa_s_m3", "Pa*s/m^3"},
+    {"_Nm_rad", "Nm/rad"},
     {"_Pa_m3", "Pa/m^3"},
     {"_m3_rad", "m^3/rad"},
+    {"_kg_m2", "kg*m^2"},
+    {"_kg_m3", "kg/m^3"},
+    {"_N_s_m", "N*s/m"},
     {"_rad_s", "rad/s"},
+    {"_m_s2", "m/s^2"},
     {"_s_m3", "s/m^3"},
     {"_per_rev", "1/rev"},
     {"_degC", "degC"},
     {"_1_K", "1/K"},
+    {"_m_s", "m/s"},
+    {"_N_m", "N/m"},
+    {"_kg", "kg"},
     {"_m2", "m^2"},
     {"_Pa", "Pa"},
     {"_Nm", "Nm"},
@@ -52,10 +62,26 @@ constexpr FieldType TypeOf() {
     return FieldType::kBool;
   } else if constexpr (std::is_same_v<T, std::string>) {
     return FieldType::kString;
-  } else {
-    static_assert(std::is_same_v<T, Schedule>, "unsupported scenario field type");
+  } else if constexpr (std::is_same_v<T, Schedule>) {
     return FieldType::kSchedule;
+  } else if constexpr (std::is_enum_v<T>) {
+    return FieldType::kEnum;
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    return FieldType::kList;
+  } else {
+    static_assert(std::is_same_v<T, std::vector<std::array<double, 2>>> ||
+                      std::is_same_v<T, std::vector<std::array<double, 5>>>,
+                  "unsupported scenario field type");
+    return FieldType::kTable;
   }
+}
+
+// the row width of a table type
+template <class T>
+constexpr std::size_t RowWidth() {
+  if constexpr (std::is_same_v<T, std::vector<std::array<double, 2>>>) return 2;
+  if constexpr (std::is_same_v<T, std::vector<std::array<double, 5>>>) return 5;
+  return 0;
 }
 
 // fluent construction of one registry entry
@@ -68,6 +94,7 @@ class Entry {
     spec_.unit = UnitFromKey(key);
     spec_.meaning = meaning;
     spec_.access = access;
+    row_width_ = RowWidth<T>();
   }
   Entry& Above(double v) { return Min(v, false); }
   Entry& AtLeast(double v) { return Min(v, true); }
@@ -109,6 +136,53 @@ class Entry {
     spec_.relation = {Relation::Kind::kSumNotNegative, other};
     return *this;
   }
+  Entry& NonZero() {
+    spec_.nonzero = true;
+    return *this;
+  }
+  Entry& PathOf(std::string_view file_kind) {
+    spec_.file_kind = file_kind;
+    return *this;
+  }
+  template <class E>
+  Entry& Names(std::initializer_list<std::pair<std::string_view, E>> names) {
+    for (const auto& [name, value] : names) {
+      spec_.allowed.push_back(name);
+      spec_.enum_values.emplace_back(name, static_cast<int>(value));
+    }
+    return *this;
+  }
+  Entry& NotEmpty() { return MinRows(1); }
+  Entry& MinRows(std::size_t n) {
+    spec_.min_rows = n;
+    return *this;
+  }
+  Entry& Columns(std::vector<Column> columns) {
+    if (columns.size() != row_width_) std::abort();  // registry error: width of the C++ rows
+    spec_.table.columns = std::move(columns);
+    return *this;
+  }
+  Entry& FirstColumnIncreasing() {
+    spec_.table.first_column_increasing = true;
+    return *this;
+  }
+  Entry& SecondColumnMonotone() {
+    spec_.table.second_column_monotone = true;
+    return *this;
+  }
+  Entry& FromTo(std::vector<double> first_row, std::vector<double> last_row) {
+    spec_.table.first_row = std::move(first_row);
+    spec_.table.last_row = std::move(last_row);
+    return *this;
+  }
+  Entry& Ordered(std::size_t a, std::size_t b) {
+    spec_.table.ordered_columns.push_back({a, b});
+    return *this;
+  }
+  Entry& IndexInto(std::string_view list) {
+    spec_.relation = {Relation::Kind::kIndexOf, list};
+    return *this;
+  }
   Entry& MultipleOfStep() {
     spec_.multiple_of_step = true;
     return *this;
@@ -117,7 +191,10 @@ class Entry {
     spec_.unset_meaning = meaning;
     return *this;
   }
-  FieldSpec Build() && { return std::move(spec_); }
+  FieldSpec Build() && {
+    if (row_width_ != spec_.table.columns.size()) std::abort();  // registry error: no Columns()
+    return std::move(spec_);
+  }
 
  private:
   Entry& Min(double v, bool inclusive) {
@@ -129,7 +206,30 @@ class Entry {
     return *this;
   }
   FieldSpec spec_;
+  std::size_t row_width_{0};
 };
+
+// column helpers for the table entries
+Column AnyColumn(std::string_view name) { return Column{name, std::nullopt, std::nullopt}; }
+Column ColumnAbove(std::string_view name, double v) {
+  return Column{name, Bound{v, false}, std::nullopt};
+}
+Column ColumnAtLeast(std::string_view name, double v) {
+  return Column{name, Bound{v, true}, std::nullopt};
+}
+Column ColumnWithin(std::string_view name, double lo, double hi) {
+  return Column{name, Bound{lo, true}, Bound{hi, true}};
+}
+
+// the sections that belong to one scenario kind; all others apply to every kind
+constexpr std::array<std::pair<std::string_view, std::string_view>, 6> kKindOfSection{{
+    {"bench", "bench"},
+    {"vehicle", "vehicle"},
+    {"driveline", "vehicle"},
+    {"tyres", "vehicle"},
+    {"road", "vehicle"},
+    {"driver", "vehicle"},
+}};
 
 // the key is the stringised member path, so key and C++ field name cannot drift apart
 #define AWDSIM_FIELD(member)                                                                   \
@@ -144,8 +244,9 @@ std::vector<FieldSpec> BuildFields() {
   e.push_back(Entry(AWDSIM_FIELD(name), "run name (output folder out/<name>/)")
                   .Charset("A-Za-z0-9_.-")
                   .Required());
-  e.push_back(Entry(AWDSIM_FIELD(kind), "what is simulated (vehicle follows with the car)")
-                  .OneOf({"bench"}));
+  e.push_back(Entry(AWDSIM_FIELD(kind),
+                    "what is simulated: the coupling on its test bench, or the whole car")
+                  .OneOf({"bench", "vehicle"}));
   e.push_back(Entry(AWDSIM_FIELD(duration_s), "simulated time").Above(0).Required());
   e.push_back(Entry(AWDSIM_FIELD(step_s), "macro step h (thesis rates are multiples of it)")
                   .Above(0)
@@ -277,6 +378,255 @@ std::vector<FieldSpec> BuildFields() {
                   .AtLeast(0)
                   .Before("duration_s"));
 
+  // --- vehicle: the chassis (vehicle/vehicle_params.h) ---
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.mass_kg), "m: whole car incl. unsprung masses (test mass)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.wheelbase_m), "L: front to rear axle").Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(vehicle.front_weight_fraction), "static front axle load / total weight")
+          .Above(0)
+          .Below(1));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.track_front_m), "t_f: front track").Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.track_rear_m), "t_r: rear track").Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(vehicle.cg_height_m), "h: whole-car CG above ground at rest").Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.roll_inertia_kg_m2), "I_xx of the whole car about its CG")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.pitch_inertia_kg_m2), "I_yy of the whole car about its CG")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.yaw_inertia_kg_m2), "I_zz of the whole car about its CG")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.unsprung_mass_front_kg),
+                    "m_uf per front corner: wheel, brake, upright")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.unsprung_mass_rear_kg), "m_ur per rear corner").Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.gravity_m_s2), "g: gravitational acceleration").Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.spring_rate_front_N_m),
+                    "k_sf: suspension wheel rate per front corner")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.spring_rate_rear_N_m),
+                    "k_sr: suspension wheel rate per rear corner")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.damper_rate_front_N_s_m), "c_sf: damping per front corner")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.damper_rate_rear_N_s_m), "c_sr: damping per rear corner")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.tyre_vertical_stiffness_N_m),
+                    "k_t: tyre vertical stiffness (.tir VERTICAL_STIFFNESS)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.tyre_vertical_damping_N_s_m),
+                    "c_t: tyre vertical damping (.tir VERTICAL_DAMPING)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.tyre_unloaded_radius_m),
+                    "R0: tyre unloaded radius (.tir UNLOADED_RADIUS)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.drag_area_m2), "Cd*A: aerodynamic drag area").AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.air_density_kg_m3), "rho: air density (ISA sea level)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.rolling_resistance_coeff),
+                    "f_r: rolling resistance force F = f_r*F_z")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.rolling_resistance_speed_m_s),
+                    "v_r: rolling resistance ramps linearly within |v_x| < v_r")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.steering_ratio),
+                    "steering-wheel angle / bicycle-model road-wheel angle")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(vehicle.ackermann_fraction),
+                    "1: ideal Ackermann steering, 0: parallel steer")
+                  .AtLeast(0)
+                  .AtMost(1));
+
+  // --- driveline: engine to wheels (driveline/driveline_params.h) ---
+  e.push_back(Entry(AWDSIM_FIELD(driveline.full_load_torque_Nm),
+                    "engine full-load torque over engine speed, [[speed_rad_s, torque_Nm], ...], "
+                    "linear, held outside")
+                  .Unit("[rad/s, Nm]")
+                  .Columns({ColumnAbove("speed_rad_s", 0), ColumnAtLeast("torque_Nm", 0)})
+                  .FirstColumnIncreasing()
+                  .NotEmpty());
+  e.push_back(Entry(AWDSIM_FIELD(driveline.throttle_map),
+                    "pedal map [[throttle, torque fraction], ...] from [0, 0] to [1, 1]")
+                  .Unit("[-, -]")
+                  .Columns({ColumnWithin("throttle", 0, 1), ColumnWithin("fraction", 0, 1)})
+                  .FirstColumnIncreasing()
+                  .SecondColumnMonotone()
+                  .FromTo({0, 0}, {1, 1})
+                  .MinRows(2));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.engine_inertia_kg_m2), "J_e: engine + flywheel").Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.engine_drag_torque_Nm),
+                    "T_d0: constant part of the closed-throttle drag")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.engine_drag_slope_Nm_s_rad),
+                    "c_d: speed-proportional part of the closed-throttle drag")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.engine_drag_smoothing_speed_rad_s),
+                    "omega_d: the drag goes through zero speed as tanh(omega/omega_d)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.rev_limit_rad_s),
+                    "omega_lim: rev limiter, a smooth fuel cut (6500 rpm)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.rev_limit_band_rad_s),
+                    "delta omega_lim: width of the rev limiter's cut")
+                  .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.clutch_stiffness_Nm_rad), "k_cl: clutch disc damper springs")
+          .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.clutch_damping_Nm_s_rad),
+                    "d_cl: clutch damper hysteresis as viscous damping")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.clutch_capacity_Nm),
+                    "T_cap: clutch torque above which the clutch slips")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.clutch_slip_damping_Nm_s_rad),
+                    "c_slip: clutch torque per slip speed above T_cap")
+                  .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.gear_ratios), "i_g of each forward gear, [1st, 2nd, ...]")
+          .Above(0)
+          .NotEmpty());
+  e.push_back(Entry(AWDSIM_FIELD(driveline.gear), "selected forward gear, 1-based")
+                  .AtLeast(1)
+                  .IndexInto("driveline.gear_ratios"));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.front_final_drive_ratio), "i_f: front final drive ratio")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.gearbox_input_inertia_kg_m2),
+                    "J_gi: clutch disc + gearbox input shaft")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.front_carrier_inertia_kg_m2),
+                    "J_fc: front differential case, ring gear, output gear")
+                  .AtLeast(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.front_side_gear_inertia_kg_m2), "J_sg: each front side gear")
+          .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.front_spider_inertia_kg_m2),
+                    "J_sp: front spider pinions, reflected to the side gears")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.angle_gear_ratio),
+                    "i_a: propshaft speed per front carrier speed")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.angle_gear_inertia_kg_m2),
+                    "J_ag: angle gear, at propshaft speed")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.propshaft_stiffness_Nm_rad),
+                    "k_p: propshaft torsional stiffness")
+                  .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.propshaft_damping_Nm_s_rad), "d_p: propshaft torsional damping")
+          .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.propshaft_inertia_kg_m2),
+                    "J_p: propshaft, lumped at the coupling end")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.coupling_type),
+                    "centre coupling: haldex (hydraulic), locked, open (front drive only), viscous")
+                  .Names<CouplingType>({{"haldex", CouplingType::kHaldex},
+                                        {"locked", CouplingType::kLocked},
+                                        {"open", CouplingType::kOpen},
+                                        {"viscous", CouplingType::kViscous}}));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.coupling_input_inertia_kg_m2),
+                    "J_cin: coupling housing/drum, input side")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.coupling_output_inertia_kg_m2),
+                    "J_cout: coupling hub + rear pinion")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.viscous_coefficient_Nm_s_rad),
+                    "c_v: viscous coupling T = c_v*omega at propshaft speed")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.rear_ratio_mismatch),
+                    "epsilon: rear overall-ratio mismatch, i_r = i_a*(1 + epsilon)")
+                  .Above(-0.1)
+                  .Below(0.1));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.rear_carrier_inertia_kg_m2), "J_rc: rear differential carrier")
+          .AtLeast(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.rear_side_gear_inertia_kg_m2), "J_sg: each rear side gear")
+          .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.rear_spider_inertia_kg_m2),
+                    "J_sp: rear spider pinions, reflected to the side gears")
+                  .AtLeast(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.front_halfshaft_stiffness_Nm_rad), "k_h: each front half-shaft")
+          .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.front_halfshaft_damping_Nm_s_rad), "d_h: each front half-shaft")
+          .AtLeast(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.rear_halfshaft_stiffness_Nm_rad), "k_h: each rear half-shaft")
+          .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.rear_halfshaft_damping_Nm_s_rad), "d_h: each rear half-shaft")
+          .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.front_wheel_inertia_kg_m2),
+                    "J_w: front wheel + tyre + brake disc")
+                  .Above(0));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driveline.rear_wheel_inertia_kg_m2), "J_w: rear wheel + tyre + brake disc")
+          .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.brake_smoothing_speed_rad_s),
+                    "omega_b: brake torque T_b*tanh(omega/omega_b) through zero speed")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(driveline.slip_low_speed_m_s),
+                    "v_low: speed floor of the transient tyre slip equations (.tir VXLOW)")
+                  .Above(0));
+
+  // --- tyres ---
+  e.push_back(Entry(AWDSIM_FIELD(tyres.file),
+                    "Magic Formula property file (.tir, MF 5.2/6.1/6.2) for all four wheels")
+                  .PathOf("tyre file")
+                  .Unset("the TNO 205/60 R15, MF 6.2, shipped in tyres/data/"));
+  e.push_back(Entry(AWDSIM_FIELD(tyres.rear_radius_scale),
+                    "rear rolling radius times this (worn or odd tyres)")
+                  .AtLeast(0.9)
+                  .AtMost(1.1));
+  e.push_back(Entry(AWDSIM_FIELD(tyres.slip_stiffness_scale),
+                    "LKX: longitudinal slip stiffness multiplier (gravel: 0.5-0.7)")
+                  .Above(0)
+                  .AtMost(2));
+
+  // --- road ---
+  e.push_back(Entry(AWDSIM_FIELD(road.surface),
+                    "road surface (mu tarmac 1.0, gravel 0.6, wet 0.7, snow 0.3, ice 0.1)")
+                  .OneOf({"tarmac", "gravel", "wet", "snow", "ice"}));
+  e.push_back(
+      Entry(AWDSIM_FIELD(road.mu), "road friction coefficient").Above(0).Unset("the surface's mu"));
+  e.push_back(Entry(AWDSIM_FIELD(road.patches),
+                    "patches of other friction, [[x_min_m, x_max_m, y_min_m, y_max_m, mu], ...]")
+                  .Unit("[m, m, m, m, -]")
+                  .Columns({AnyColumn("x_min_m"), AnyColumn("x_max_m"), AnyColumn("y_min_m"),
+                            AnyColumn("y_max_m"), ColumnAbove("mu", 0)})
+                  .Ordered(0, 1)
+                  .Ordered(2, 3));
+
+  // --- driver ---
+  e.push_back(
+      Entry(AWDSIM_FIELD(driver.initial_speed_m_s), "the car starts rolling straight at this speed")
+          .Above(0)
+          .RequiredWhen("kind", "vehicle"));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driver.throttle_schedule),
+            "throttle over time, [[time_s, throttle], ...]; before the first breakpoint (or "
+            "if empty) the cruise throttle that holds the start speed")
+          .Unit("[s, -]")
+          .AtLeast(0)
+          .AtMost(1));
+  e.push_back(Entry(AWDSIM_FIELD(driver.brake_torque_schedule),
+                    "brake torque per front wheel over time, [[time_s, torque_Nm], ...]")
+                  .Unit("[s, Nm]")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(driver.rear_brake_ratio),
+                    "rear wheel brake torque per front wheel brake torque (brake balance)")
+                  .AtLeast(0)
+                  .AtMost(1));
+  e.push_back(Entry(AWDSIM_FIELD(driver.steer_schedule),
+                    "steering-wheel angle over time, [[time_s, angle_rad], ...], left > 0")
+                  .Unit("[s, rad]"));
+  e.push_back(Entry(AWDSIM_FIELD(driver.circle_radius_m),
+                    "path follower: hold a circle of this radius (left turn > 0, right < 0)")
+                  .NonZero()
+                  .Unset("no path follower"));
+
   // --- controller ---
   e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller").OneOf({"open_loop", "pi"}));
   e.push_back(Entry(AWDSIM_FIELD(controller.sample_time_s), "h: controller period (thesis: 10 ms)")
@@ -323,6 +673,10 @@ std::vector<FieldSpec> BuildFields() {
                     "CVODE's first internal step after each restart (an input jump)")
                   .Above(0)
                   .NotAbove("step_s"));
+  e.push_back(Entry(AWDSIM_FIELD(solver.max_order),
+                    "CVODE BDF order limit (2 is A-stable: lightly damped shaft modes)")
+                  .AtLeast(1)
+                  .AtMost(5));
 
   // --- output ---
   e.push_back(
@@ -339,7 +693,13 @@ std::vector<FieldSpec> BuildFields() {
 
   std::vector<FieldSpec> fields;
   fields.reserve(e.size());
-  for (Entry& entry : e) fields.push_back(std::move(entry).Build());
+  for (Entry& entry : e) {
+    FieldSpec f = std::move(entry).Build();
+    for (const auto& [section, kind] : kKindOfSection) {
+      if (f.Section() == section) f.kind = kind;
+    }
+    fields.push_back(std::move(f));
+  }
   return fields;
 }
 
@@ -395,35 +755,80 @@ std::string_view FieldSpec::TypeName() const {
       return "string";
     case FieldType::kSchedule:
       return "schedule";
+    case FieldType::kEnum:
+      return "enum";
+    case FieldType::kList:
+      return "list";
+    case FieldType::kTable:
+      return "table";
   }
   return "?";
 }
 
 std::string FieldSpec::RangeText() const {
-  if (type == FieldType::kBool) return "true | false";
-  if (type == FieldType::kString) {
-    if (!allowed.empty()) {
-      std::string out;
-      for (std::string_view a : allowed) {
-        if (!out.empty()) out += " | ";
-        out += a;
-      }
-      return out;
+  auto joined = [](const std::vector<std::string_view>& names) {
+    std::string out;
+    for (std::string_view a : names) {
+      if (!out.empty()) out += " | ";
+      out += a;
     }
-    return charset.empty() ? std::string("any") : "[" + std::string(charset) + "]+";
+    return out;
+  };
+  switch (type) {
+    case FieldType::kBool:
+      return "true | false";
+    case FieldType::kEnum:
+      return joined(allowed);
+    case FieldType::kString:
+      if (!allowed.empty()) return joined(allowed);
+      if (!file_kind.empty()) return "a readable file";
+      return charset.empty() ? std::string("any") : "[" + std::string(charset) + "]+";
+    case FieldType::kSchedule:
+      return "times >= 0 increasing, values " + BoundsText();
+    case FieldType::kList:
+      return (min_rows > 0 ? "non-empty, each " : "each ") + BoundsText();
+    case FieldType::kTable:
+      break;
+    case FieldType::kDouble:
+    case FieldType::kInt:
+      return BoundsText();
   }
-  if (type == FieldType::kSchedule) return "times >= 0 increasing, values " + BoundsText();
-  return BoundsText();
+  // table: the row shape, then the rules between rows and columns
+  std::string out = "rows [";
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const Column& col = table.columns[c];
+    if (c > 0) out += ", ";
+    out += col.name;
+    const std::string bounds = awdsim::BoundsText(col.min, col.max);
+    if (bounds != "any") out += (bounds[0] == '[' || bounds[0] == '(' ? " in " : " ") + bounds;
+  }
+  out += "]";
+  auto row_text = [](const std::vector<double>& row) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      text += (i > 0 ? ", " : "") + FormatDouble(row[i]);
+    }
+    return text + "]";
+  };
+  if (table.first_column_increasing) {
+    out += "; " + std::string(table.columns[0].name) + " strictly increasing";
+  }
+  if (table.second_column_monotone) {
+    out += "; " + std::string(table.columns[1].name) + " non-decreasing";
+  }
+  for (const auto& [a, b] : table.ordered_columns) {
+    out += "; " + std::string(table.columns[a].name) + " <= " + std::string(table.columns[b].name);
+  }
+  if (!table.first_row.empty()) out += "; first row " + row_text(table.first_row);
+  if (!table.last_row.empty()) out += "; last row " + row_text(table.last_row);
+  if (min_rows > 0) out += "; >= " + std::to_string(min_rows) + (min_rows == 1 ? " row" : " rows");
+  return out;
 }
 
 std::string FieldSpec::BoundsText() const {
-  if (min && max) {
-    return (min->inclusive ? "[" : "(") + BoundText(min->value) + ", " + BoundText(max->value) +
-           (max->inclusive ? "]" : ")");
-  }
-  if (min) return (min->inclusive ? ">= " : "> ") + BoundText(min->value);
-  if (max) return (max->inclusive ? "<= " : "< ") + BoundText(max->value);
-  return "any";
+  std::string out = awdsim::BoundsText(min, max);
+  if (nonzero) out = out == "any" ? std::string("!= 0") : out + ", != 0";
+  return out;
 }
 
 std::string FieldSpec::RulesText() const {
@@ -445,15 +850,34 @@ std::string FieldSpec::RulesText() const {
     case Relation::Kind::kSumNotNegative:
       add(std::string(relation.other) + " + this >= 0");
       break;
+    case Relation::Kind::kIndexOf:
+      add("<= number of " + std::string(relation.other));
+      break;
     case Relation::Kind::kNone:
       break;
   }
   if (multiple_of_step) add("integer multiple of step_s");
   if (type == FieldType::kSchedule) add("times < duration_s");
+  if (!file_kind.empty()) add("a relative path is relative to the scenario file's folder");
+  if (!kind.empty()) add("only kind: " + std::string(kind));
   return out;
 }
 
 bool FieldSpec::InRange(double value) const {
+  return InBounds(value, min, max) && !(nonzero && value == 0.0);
+}
+
+std::string BoundsText(const std::optional<Bound>& min, const std::optional<Bound>& max) {
+  if (min && max) {
+    return (min->inclusive ? "[" : "(") + BoundText(min->value) + ", " + BoundText(max->value) +
+           (max->inclusive ? "]" : ")");
+  }
+  if (min) return (min->inclusive ? ">= " : "> ") + BoundText(min->value);
+  if (max) return (max->inclusive ? "<= " : "< ") + BoundText(max->value);
+  return "any";
+}
+
+bool InBounds(double value, const std::optional<Bound>& min, const std::optional<Bound>& max) {
   if (min && (min->inclusive ? value < min->value : value <= min->value)) return false;
   if (max && (max->inclusive ? value > max->value : value >= max->value)) return false;
   return true;
@@ -497,8 +921,26 @@ std::string FormatDouble(double value) {
 }
 
 std::string FormatFieldValue(const FieldSpec& field, const Scenario& s) {
+  // a flow sequence of numbers, "[a, b, c]"
+  auto numbers = [](const auto& values) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += FormatDouble(values[i]);
+    }
+    return out + "]";
+  };
+  // a flow sequence of rows, "[[a, b], [c, d]]"
+  auto rows = [&numbers](const auto& table) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += numbers(table[i]);
+    }
+    return out + "]";
+  };
   return std::visit(
-      [&s](const auto& access) -> std::string {
+      [&](const auto& access) -> std::string {
         using T = std::remove_cvref_t<decltype(access.get(s))>;
         const T& v = access.get(s);
         if constexpr (std::is_same_v<T, double>) {
@@ -508,19 +950,19 @@ std::string FormatFieldValue(const FieldSpec& field, const Scenario& s) {
         } else if constexpr (std::is_same_v<T, bool>) {
           return v ? "true" : "false";
         } else if constexpr (std::is_same_v<T, std::string>) {
-          return QuoteString(v);
-        } else {
-          std::string out = "[";
-          for (std::size_t i = 0; i < v.points.size(); ++i) {
-            if (i > 0) out += ", ";
-            out += '[';
-            out += FormatDouble(v.points[i][0]);
-            out += ", ";
-            out += FormatDouble(v.points[i][1]);
-            out += ']';
+          // an empty path is unset (a given path is never empty)
+          return v.empty() && !field.file_kind.empty() ? std::string() : QuoteString(v);
+        } else if constexpr (std::is_same_v<T, Schedule>) {
+          return rows(v.points);
+        } else if constexpr (std::is_enum_v<T>) {
+          for (const auto& [name, value] : field.enum_values) {
+            if (value == static_cast<int>(v)) return std::string(name);
           }
-          out += ']';
-          return out;
+          std::abort();  // registry error: an enumerator without a name
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          return numbers(v);
+        } else {
+          return rows(v);
         }
       },
       field.access);

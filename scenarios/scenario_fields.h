@@ -10,9 +10,12 @@
 /// The registry is immutable after its first (thread-safe) construction, so any number of
 /// threads may load scenarios at once.
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -20,7 +23,16 @@
 
 namespace awdsim {
 
-enum class FieldType { kDouble, kInt, kBool, kString, kSchedule };
+enum class FieldType {
+  kDouble,
+  kInt,
+  kBool,
+  kString,
+  kSchedule,  ///< [time_s, value] breakpoints (common/schedule.h)
+  kEnum,      ///< a name from FieldSpec::enum_values, stored as the C++ enum
+  kList,      ///< a list of numbers, std::vector<double>
+  kTable,     ///< rows of FieldSpec::table.columns numbers, std::vector<std::array<double, N>>
+};
 
 /// Typed access to one member of Scenario (both a mutable and a const view).
 template <class T>
@@ -29,13 +41,34 @@ struct FieldAccess {
   const T& (*get)(const Scenario&);
 };
 
-using AnyFieldAccess = std::variant<FieldAccess<double>, FieldAccess<int>, FieldAccess<bool>,
-                                    FieldAccess<std::string>, FieldAccess<Schedule>>;
+using AnyFieldAccess =
+    std::variant<FieldAccess<double>, FieldAccess<int>, FieldAccess<bool>, FieldAccess<std::string>,
+                 FieldAccess<Schedule>, FieldAccess<CouplingType>, FieldAccess<std::vector<double>>,
+                 FieldAccess<std::vector<std::array<double, 2>>>,
+                 FieldAccess<std::vector<std::array<double, 5>>>>;
 
 /// One end of a valid range.
 struct Bound {
   double value;
   bool inclusive;
+};
+
+/// One column of a table field.
+struct Column {
+  std::string_view name;  ///< e.g. "speed_rad_s": the unit is its suffix, as for keys
+  std::optional<Bound> min;
+  std::optional<Bound> max;
+};
+
+/// The shape and row rules of a table field (kTable); columns.size() is the row width.
+struct TableRules {
+  std::vector<Column> columns;
+  bool first_column_increasing{false};  ///< column 0 strictly increasing down the rows
+  bool second_column_monotone{false};   ///< column 1 non-decreasing down the rows
+  std::vector<double> first_row;        ///< if not empty: the first row must be exactly this
+  std::vector<double> last_row;         ///< if not empty: the last row must be exactly this
+  /// column pairs {a, b} with column a <= column b in every row (x_min <= x_max)
+  std::vector<std::array<std::size_t, 2>> ordered_columns;
 };
 
 /// When a key must be given.
@@ -58,6 +91,7 @@ struct Relation {
     kLessThan,        ///< this < other
     kAtMost,          ///< this <= other
     kSumNotNegative,  ///< other + this >= 0 (an offset that must not make other negative)
+    kIndexOf,         ///< int this in [1, number of entries of the list `other`] (a gear)
   };
   Kind kind{Kind::kNone};
   std::string_view other;  ///< dotted key of the other field
@@ -68,15 +102,29 @@ struct FieldSpec {
   FieldType type;            ///< value type
   std::string_view unit;     ///< unit from the key suffix ("Pa/m^3"), "-" if dimensionless
   std::string_view meaning;  ///< one line, with the thesis symbol where there is one
-  /// numeric range; for schedules the range of the values (times are always >= 0, increasing)
+  /// numeric range; for schedules the range of the values (times are always >= 0, increasing),
+  /// for lists the range of each element
   std::optional<Bound> min;
   std::optional<Bound> max;
-  std::vector<std::string_view> allowed;  ///< string: the allowed values (empty: see charset)
+  bool nonzero{false};  ///< double: 0 is refused (a signed radius: the sign is the direction)
+  /// string and enum: the allowed values (string, empty: see charset)
+  std::vector<std::string_view> allowed;
   std::string_view charset;  ///< string: allowed characters as in a regex class, "A-Za-z0-9_.-"
+  /// string: what file the path names ("tyre file"); empty: not a path. A given relative path
+  /// is resolved against the scenario file's folder (--set: the current directory), stored
+  /// absolute and lexically normal, and must name a readable regular file
+  std::string_view file_kind;
+  /// enum: name and C++ enumerator value of each entry of `allowed`, in the same order
+  std::vector<std::pair<std::string_view, int>> enum_values;
+  TableRules table;         ///< table: columns and row rules
+  std::size_t min_rows{0};  ///< list and table: fewest entries (1: must not be empty)
+  /// "" for every kind, else the only scenario kind the key applies to ("bench", "vehicle");
+  /// a scenario of another kind that gives the key is refused
+  std::string_view kind;
   Requirement requirement;
   Relation relation;
   bool multiple_of_step{false};    ///< rate run on an integer step counter: k·step_s, k >= 1
-  std::string_view unset_meaning;  ///< optional NaN double: what "unset" means
+  std::string_view unset_meaning;  ///< optional NaN double or empty path: what "unset" means
   AnyFieldAccess access;
 
   /// Section of the key ("" for top-level keys, else the part before the first '.').
@@ -85,20 +133,32 @@ struct FieldSpec {
   std::string_view Leaf() const;
   /// Leaf without its unit suffix ("elasticity"), for "did you mean" on a wrong unit.
   std::string_view Stem() const;
-  /// Human-readable type: "double", "int", "bool", "string", "schedule".
+  /// Human-readable type: "double", "int", "bool", "string", "schedule", "enum", "list",
+  /// "table".
   std::string_view TypeName() const;
-  /// The range as text, e.g. "> 0", "[0, 1)", "{open_loop, pi}", "[A-Za-z0-9_.-]+".
+  /// The range as text, e.g. "> 0", "[0, 1)", "open_loop | pi", "[A-Za-z0-9_.-]+", and for
+  /// tables the row shape and rules.
   std::string RangeText() const;
   /// The numeric bounds alone (schedules: of the values), e.g. "> 0", "[0, 1)", "any".
   std::string BoundsText() const;
   /// The cross-field rules as text, e.g. "> coupling.feed_pressure_Pa; multiple of step_s".
   std::string RulesText() const;
-  /// True if value lies in [min, max] with the bounds' inclusiveness.
+  /// True if value lies in [min, max] with the bounds' inclusiveness (and is not 0 if nonzero).
   bool InRange(double value) const;
+  /// True if the key applies to scenarios of this kind.
+  bool AppliesTo(std::string_view scenario_kind) const {
+    return kind.empty() || kind == scenario_kind;
+  }
 };
 
-/// Every scenario key in file order (top level, then coupling, bench, controller, solver,
-/// output). Built once; immutable.
+/// The bounds of a table column as text, e.g. "> 0", "[0, 1]", "any".
+std::string BoundsText(const std::optional<Bound>& min, const std::optional<Bound>& max);
+
+/// True if value lies within the bounds.
+bool InBounds(double value, const std::optional<Bound>& min, const std::optional<Bound>& max);
+
+/// Every scenario key in file order (top level, then coupling, bench, vehicle, driveline, tyres,
+/// road, driver, controller, solver, output). Built once; immutable.
 const std::vector<FieldSpec>& ScenarioFields();
 
 /// The field with this dotted key, or nullptr.
@@ -111,7 +171,8 @@ const std::vector<std::string_view>& ScenarioSections();
 std::string FormatDouble(double value);
 
 /// The field's value in `s` as YAML text (doubles round-trip exact, strings double-quoted,
-/// schedules as a flow sequence of pairs). An unset optional NaN double gives "".
+/// enums by name, schedules, lists and tables as flow sequences). An unset optional NaN double
+/// or empty path gives "".
 std::string FormatFieldValue(const FieldSpec& field, const Scenario& s);
 
 /// The default of the field as shown by `awdsim keys`: the in-class default, "required",

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -28,6 +30,8 @@ namespace {
 constexpr double kStepMultipleRelTol = 1e-9;
 // longest piece of user text quoted in a message
 constexpr std::size_t kMaxQuoted = 48;
+// longest file path quoted in a message (resolved paths are absolute, so longer)
+constexpr std::size_t kMaxQuotedPath = 240;
 // did-you-mean: largest edit distance still offered as a suggestion
 constexpr std::size_t kMaxSuggestDistance = 3;
 // did-you-mean: keys longer than this are not compared (no valid key is near them)
@@ -37,7 +41,7 @@ constexpr std::size_t kMaxSuggestLength = 64;
 // message helpers
 
 // user text made printable on one line and cut to a readable length
-std::string Printable(std::string_view text) {
+std::string Printable(std::string_view text, std::size_t max_length = kMaxQuoted) {
   std::string out;
   for (char ch : text) {
     const auto u = static_cast<unsigned char>(ch);
@@ -50,8 +54,8 @@ std::string Printable(std::string_view text) {
     } else {
       out += ch;
     }
-    if (out.size() > kMaxQuoted) {
-      out.resize(kMaxQuoted);
+    if (out.size() > max_length) {
+      out.resize(max_length);
       out += "...";
       break;
     }
@@ -100,9 +104,18 @@ std::string Expectation(const FieldSpec& f) {
     case FieldType::kBool:
       return "true or false";
     case FieldType::kString:
+      if (!f.file_kind.empty()) return "the path of a " + std::string(f.file_kind);
       return f.allowed.empty() ? "a string matching " + f.RangeText() : "one of " + f.RangeText();
+    case FieldType::kEnum:
+      return "one of " + f.RangeText();
     case FieldType::kSchedule:
       return "a list of [time_s, value] pairs" + UnitNote(f) + ", " + f.RangeText();
+    case FieldType::kList:
+      return std::string(f.min_rows > 0 ? "a non-empty" : "a") + " list of numbers" + UnitNote(f) +
+             ", each" + Within(f.BoundsText());
+    case FieldType::kTable:
+      return "a list of " + std::to_string(f.table.columns.size()) + "-number rows" + UnitNote(f) +
+             ", " + f.RangeText();
   }
   return "?";
 }
@@ -116,6 +129,9 @@ struct Locator {
   std::string file;
   int column_offset{0};     // added to the column (--set: characters before the value)
   bool single_line{false};  // --set: everything is on line 1
+  // relative paths in values are relative to this file's folder; "" (--set) or a label that
+  // names no file: the current directory
+  std::string relative_to;
 
   InputLocation At(const YAML::Mark& mark, std::string key) const {
     InputLocation loc{file, 0, 0, std::move(key)};
@@ -346,6 +362,24 @@ std::string Suggestion(std::string_view unknown_key, bool offer_sections) {
   return pick.empty() ? std::string() : "; did you mean '" + pick + "'?";
 }
 
+// "; did you mean 'x'?" for a value that is not one of `allowed`, or ""
+std::string ValueSuggestion(std::string_view value, const std::vector<std::string_view>& allowed) {
+  if (value.size() > kMaxSuggestLength) return {};
+  const std::string lower = Lower(value);
+  std::string_view best;
+  std::size_t best_distance = std::string::npos;
+  for (std::string_view a : allowed) {
+    const std::size_t d = EditDistance(lower, Lower(a));
+    if (d < best_distance) {
+      best = a;
+      best_distance = d;
+    }
+  }
+  const bool near_ok = best_distance <= kMaxSuggestDistance &&
+                       2 * best_distance < std::max<std::size_t>(value.size(), 2);
+  return near_ok ? "; did you mean '" + std::string(best) + "'?" : std::string();
+}
+
 // ---------------------------------------------------------------------------------------
 // setting one field from a YAML node (file and --set alike)
 
@@ -432,6 +466,181 @@ Schedule CheckedSchedule(const YAML::Node& node, const FieldSpec& f, const Value
   return schedule;
 }
 
+// "a sequence of 3" or the description of a non-sequence node
+std::string DescribeShape(const YAML::Node& node) {
+  return node.IsSequence() ? "a sequence of " + std::to_string(node.size()) : Describe(node);
+}
+
+// "an empty list" / "a list of 1 row" / "a list of 2 rows"
+std::string DescribeCount(std::size_t n, const std::string& noun) {
+  if (n == 0) return "an empty list";
+  return "a list of " + std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// a finite number within [min, max] from one element of a list or table; `what` prefixes the
+// problem ("entry 2: ", "row 1: torque_Nm")
+double CheckedElement(const YAML::Node& node, const InputLocation& where, const std::string& what,
+                      const std::optional<Bound>& min, const std::optional<Bound>& max,
+                      bool nonzero) {
+  if (!node.IsScalar()) Fail(where, what + ": expected a number, got " + Describe(node));
+  std::string problem;
+  const std::optional<double> v = ParseDouble(node, problem);
+  if (!v) Fail(where, what + ": expected a finite number, " + problem);
+  if (!InBounds(*v, min, max) || (nonzero && *v == 0.0)) {
+    std::string bounds = BoundsText(min, max);
+    if (nonzero) bounds = bounds == "any" ? std::string("!= 0") : bounds + ", != 0";
+    Fail(where,
+         what + " = " + FormatDouble(*v) + " is out of range: expected a value" + Within(bounds));
+  }
+  return *v;
+}
+
+std::vector<double> CheckedList(const YAML::Node& node, const FieldSpec& f, const ValueSite& site) {
+  if (!node.IsSequence()) FailExpected(site.Here(f), f, "got " + Describe(node));
+  if (node.size() < f.min_rows) {
+    FailExpected(site.Here(f), f, "got " + DescribeCount(node.size(), "entry"));
+  }
+  std::vector<double> list;
+  const std::size_t n = node.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node item = node[i];
+    list.push_back(CheckedElement(item, site.At(item, f), "entry " + std::to_string(i + 1), f.min,
+                                  f.max, f.nonzero));
+  }
+  return list;
+}
+
+// "[speed_rad_s, torque_Nm]"
+std::string RowShape(const TableRules& t) {
+  std::string out = "[";
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    out += (c > 0 ? ", " : "") + std::string(t.columns[c].name);
+  }
+  return out + "]";
+}
+
+template <std::size_t N>
+std::string RowText(const std::array<double, N>& row) {
+  std::string out = "[";
+  for (std::size_t c = 0; c < N; ++c) out += (c > 0 ? ", " : "") + FormatDouble(row[c]);
+  return out + "]";
+}
+
+template <std::size_t N>
+std::vector<std::array<double, N>> CheckedTable(const YAML::Node& node, const FieldSpec& f,
+                                                const ValueSite& site) {
+  const TableRules& t = f.table;
+  if (t.columns.size() != N) std::abort();  // registry error: columns do not match the rows
+  if (!node.IsSequence()) FailExpected(site.Here(f), f, "got " + Describe(node));
+  if (node.size() < f.min_rows) {
+    FailExpected(site.Here(f), f, "got " + DescribeCount(node.size(), "row"));
+  }
+  std::vector<std::array<double, N>> table;
+  std::vector<InputLocation> row_where;
+  const std::size_t n = node.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node row = node[i];
+    const InputLocation where = site.At(row, f);
+    const std::string which = "row " + std::to_string(i + 1);
+    if (!row.IsSequence() || row.size() != N) {
+      Fail(where, which + ": expected " + std::to_string(N) + " numbers " + RowShape(t) + ", got " +
+                      DescribeShape(row));
+    }
+    std::array<double, N> values{};
+    std::array<InputLocation, N> cell_where;
+    for (std::size_t c = 0; c < N; ++c) {
+      const YAML::Node cell = row[c];
+      const Column& col = t.columns[c];
+      cell_where[c] = site.At(cell, f);
+      values[c] = CheckedElement(cell, cell_where[c], which + ": " + std::string(col.name), col.min,
+                                 col.max, false);
+    }
+    for (const auto& [a, b] : t.ordered_columns) {
+      if (values[a] <= values[b]) continue;
+      Fail(cell_where[a],
+           which + ": " + std::string(t.columns[a].name) + " = " + FormatDouble(values[a]) +
+               " must be <= " + std::string(t.columns[b].name) + " = " + FormatDouble(values[b]));
+    }
+    if (i > 0 && t.first_column_increasing && !(values[0] > table.back()[0])) {
+      Fail(cell_where[0], which + ": " + std::string(t.columns[0].name) + " " +
+                              FormatDouble(values[0]) + " is not above the previous row's " +
+                              FormatDouble(table.back()[0]) + "; " +
+                              std::string(t.columns[0].name) + " must be strictly increasing");
+    }
+    if (i > 0 && t.second_column_monotone && values[1] < table.back()[1]) {
+      Fail(cell_where[1], which + ": " + std::string(t.columns[1].name) + " " +
+                              FormatDouble(values[1]) + " is below the previous row's " +
+                              FormatDouble(table.back()[1]) + "; " +
+                              std::string(t.columns[1].name) + " must not decrease");
+    }
+    table.push_back(values);
+    row_where.push_back(where);
+  }
+  // fixed end rows (a map from [0, 0] to [1, 1])
+  auto check_end = [&](const std::vector<double>& expected, std::size_t i, const char* which) {
+    if (expected.empty() || table.empty()) return;
+    if (std::equal(expected.begin(), expected.end(), table[i].begin(), table[i].end())) return;
+    std::array<double, N> want{};
+    std::copy(expected.begin(), expected.end(), want.begin());
+    Fail(row_where[i], "row " + std::to_string(i + 1) + ": the " + which + " row must be " +
+                           RowText(want) + ", got " + RowText(table[i]));
+  };
+  check_end(t.first_row, 0, "first");
+  check_end(t.last_row, table.empty() ? 0 : table.size() - 1, "last");
+  return table;
+}
+
+// the folder relative paths are resolved against: the scenario file's, else the current one
+std::filesystem::path BaseFolder(const Locator& locator, const InputLocation& where) {
+  std::error_code ec;
+  if (!locator.relative_to.empty() && std::filesystem::is_regular_file(locator.relative_to, ec)) {
+    const std::filesystem::path file = std::filesystem::absolute(locator.relative_to, ec);
+    if (!ec) return file.parent_path();
+  }
+  const std::filesystem::path cwd = std::filesystem::current_path(ec);
+  if (ec) Fail(where, "cannot resolve a relative path: the current directory is unknown");
+  return cwd;
+}
+
+// a given file path: resolved, lexically normal, and a readable regular file
+std::string CheckedPath(const std::string& text, const FieldSpec& f, const InputLocation& where,
+                        const Locator& locator) {
+  const std::string noun(f.file_kind);
+  if (text.empty()) Fail(where, "expected the path of a " + noun + ", got an empty string");
+  if (std::any_of(text.begin(), text.end(),
+                  [](char ch) { return static_cast<unsigned char>(ch) < 0x20; })) {
+    Fail(where, "expected the path of a " + noun + ", got " + Quoted(text) +
+                    " (control characters are not accepted in paths)");
+  }
+  std::filesystem::path path(text);
+  if (path.is_relative()) path = BaseFolder(locator, where) / path;
+  path = path.lexically_normal();
+  const std::string resolved = path.string();
+  const std::string given = resolved == text ? std::string() : " (given as " + Quoted(text) + ")";
+  auto fail = [&](const std::string& why) {
+    Fail(where, "cannot open " + noun + " '" + Printable(resolved, kMaxQuotedPath) + "'" + given +
+                    ": " + why);
+  };
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) fail("no such file");
+  if (std::filesystem::is_directory(status)) fail("it is a directory");
+  // a FIFO or device could block or never end: only regular files are opened
+  if (!std::filesystem::is_regular_file(status)) fail("not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("not readable");
+  return resolved;
+}
+
+// a string or enum value from a plain or quoted scalar
+const std::string& CheckedName(const YAML::Node& value, const FieldSpec& f,
+                               const InputLocation& where) {
+  const bool string_tag =
+      value.Tag() == "?" || value.Tag() == "!" || value.Tag() == "tag:yaml.org,2002:str";
+  if (!value.IsScalar() || !string_tag) FailExpected(where, f, "got " + Describe(value));
+  return value.Scalar();
+}
+
 // sets field f of s from `value`; records where it came from
 void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key_mark,
               const Locator& locator, Scenario& s, Origins& origins) {
@@ -459,21 +668,36 @@ void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key
           }
           access.mut(s) = value.Scalar() == "true";
         } else if constexpr (std::is_same_v<T, std::string>) {
-          const bool string_tag =
-              value.Tag() == "?" || value.Tag() == "!" || value.Tag() == "tag:yaml.org,2002:str";
-          if (!value.IsScalar() || !string_tag) FailExpected(where, f, "got " + Describe(value));
-          const std::string& text = value.Scalar();
+          const std::string& text = CheckedName(value, f, where);
+          if (!f.file_kind.empty()) {
+            access.mut(s) = CheckedPath(text, f, where, locator);
+            return;
+          }
           const bool ok = f.allowed.empty() ? MatchesCharset(f.charset, text)
                                             : std::find(f.allowed.begin(), f.allowed.end(), text) !=
                                                   f.allowed.end();
-          if (!ok) FailExpected(where, f, "got " + Describe(value));
+          if (!ok) {
+            FailExpected(where, f, "got " + Describe(value) + ValueSuggestion(text, f.allowed));
+          }
           // names become folder names (out/<name>/): no path of their own
           if (!f.charset.empty() && (text == "." || text == "..")) {
             Fail(where, "expected a name, got " + Quoted(text) + " (it names a folder)");
           }
           access.mut(s) = text;
-        } else {
+        } else if constexpr (std::is_enum_v<T>) {
+          const std::string& text = CheckedName(value, f, where);
+          const auto it = std::find_if(f.enum_values.begin(), f.enum_values.end(),
+                                       [&text](const auto& entry) { return entry.first == text; });
+          if (it == f.enum_values.end()) {
+            FailExpected(where, f, "got " + Describe(value) + ValueSuggestion(text, f.allowed));
+          }
+          access.mut(s) = static_cast<T>(it->second);
+        } else if constexpr (std::is_same_v<T, Schedule>) {
           access.mut(s) = CheckedSchedule(value, f, site, origin.points);
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          access.mut(s) = CheckedList(value, f, site);
+        } else {
+          access.mut(s) = CheckedTable<std::tuple_size_v<typename T::value_type>>(value, f, site);
         }
       },
       f.access);
@@ -673,7 +897,7 @@ void ApplyOverrideImpl(Scenario& s, const std::string& arg, Origins& origins) {
     }
     FailUnknown(InputLocation{file, 1, 1, key}, key, false);
   }
-  const Locator locator{file, static_cast<int>(eq + 1), true};
+  const Locator locator{file, static_cast<int>(eq + 1), true, ""};
   const std::string text = arg.substr(eq + 1);
   YAML::Node value;
   try {
@@ -694,10 +918,11 @@ bool IsUnset(const FieldSpec& f, const Scenario& s) {
         const T& v = access.get(s);
         if constexpr (std::is_same_v<T, double>) {
           return std::isnan(v);
-        } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, Schedule>) {
-          return v.empty();
-        } else {
+        } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, bool> ||
+                             std::is_enum_v<T>) {
           return false;
+        } else {
+          return v.empty();  // strings, schedules, lists, tables
         }
       },
       f.access);
@@ -739,10 +964,35 @@ void CheckRequired(const Scenario& s, const Origins& origins, const std::string&
   }
 }
 
+// an int that numbers an entry of a list (driveline.gear of driveline.gear_ratios)
+void CheckIndex(const FieldSpec& f, const FieldSpec& list, const Scenario& s,
+                const Origins& origins, const std::string& file) {
+  const auto* index = std::get_if<FieldAccess<int>>(&f.access);
+  const auto* entries = std::get_if<FieldAccess<std::vector<double>>>(&list.access);
+  if (index == nullptr || entries == nullptr) std::abort();  // registry error: kIndexOf types
+  const int i = index->get(s);
+  const std::vector<double>& v = entries->get(s);
+  if (i >= 1 && static_cast<std::size_t>(i) <= v.size()) return;
+  // at the key the user gave (the list if the index is the default)
+  const bool own = origins.Find(f.key) != nullptr || origins.Find(list.key) == nullptr;
+  const InputLocation where = own ? origins.Of(f, file) : origins.Of(list, file);
+  // "has gears 1 to 4", "has only gear 1", "has no gears"
+  const std::string noun(f.Stem());
+  const std::string exist = v.empty()       ? "has no " + noun + "s"
+                            : v.size() == 1 ? "has only " + noun + " 1"
+                                            : "has " + noun + "s 1 to " + std::to_string(v.size());
+  Fail(where, std::string(f.key) + " = " + std::to_string(i) + " does not exist: " +
+                  std::string(list.key) + " = " + FormatFieldValue(list, s) + " " + exist);
+}
+
 void CheckRelations(const Scenario& s, const Origins& origins, const std::string& file) {
   for (const FieldSpec& f : ScenarioFields()) {
     if (f.relation.kind == Relation::Kind::kNone) continue;
     const FieldSpec& other = Field(f.relation.other);
+    if (f.relation.kind == Relation::Kind::kIndexOf) {
+      CheckIndex(f, other, s, origins, file);
+      continue;
+    }
     const double a = NumberOf(f, s);
     const double b = NumberOf(other, s);
     if (std::isnan(a) || std::isnan(b)) continue;
@@ -766,6 +1016,7 @@ void CheckRelations(const Scenario& s, const Origins& origins, const std::string
         rule = " must not make ";
         break;
       case Relation::Kind::kNone:
+      case Relation::Kind::kIndexOf:
         break;
     }
     if (ok) continue;
@@ -816,7 +1067,41 @@ void CheckScheduleTimes(const Scenario& s, const Origins& origins, const std::st
   }
 }
 
+// keys of another scenario kind: refused if given, or (an already built scenario, no origins)
+// if they differ from their defaults
+void CheckKinds(const Scenario& s, const Origins& origins, const std::string& file) {
+  const Scenario defaults;
+  const Origin* kind_origin = origins.Find("kind");
+  std::string kind_note = "; this scenario is kind: " + Printable(s.kind);
+  if (kind_origin == nullptr) {
+    kind_note += ", the default";
+  } else if (kind_origin->where.file == "--set") {
+    kind_note += " (--set)";
+  } else if (kind_origin->where.line > 0) {
+    kind_note += " (line " + std::to_string(kind_origin->where.line) + ")";
+  }
+  for (const FieldSpec& f : ScenarioFields()) {
+    if (f.AppliesTo(s.kind)) continue;
+    if (const Origin* given = origins.Find(f.key)) {
+      Fail(given->where, "only applies to kind: " + std::string(f.kind) + kind_note);
+    }
+    if (FormatFieldValue(f, s) != FormatFieldValue(f, defaults)) {
+      Fail(origins.Fallback(f, file),
+           "differs from its default but only applies to kind: " + std::string(f.kind) + kind_note);
+    }
+  }
+  // an empty section of another kind ("driver: {}") sets nothing, but is refused alike
+  for (const auto& [section, where] : origins.sections) {
+    for (const FieldSpec& f : ScenarioFields()) {
+      if (f.Section() != section || f.AppliesTo(s.kind)) continue;
+      Fail(where,
+           "section '" + section + "' only applies to kind: " + std::string(f.kind) + kind_note);
+    }
+  }
+}
+
 void CheckScenario(const Scenario& s, const Origins& origins, const std::string& file) {
+  CheckKinds(s, origins, file);
   CheckRequired(s, origins, file);
   CheckRelations(s, origins, file);
   CheckRates(s, origins, file);
@@ -829,7 +1114,7 @@ void CheckScenario(const Scenario& s, const Origins& origins, const std::string&
 
 Scenario LoadScenarioString(const std::string& yaml, const std::string& file_label,
                             const std::vector<std::string>& overrides) {
-  const Locator locator{file_label, 0, false};
+  const Locator locator{file_label, 0, false, file_label};
   Scenario s;
   s.source_file = file_label;
   Origins origins;
@@ -893,13 +1178,27 @@ std::string DumpResolvedYaml(const Scenario& s) {
       out += std::string(indent) + std::string(f.Leaf()) + ": " + value + "\n";
     }
   };
+  // sections of another kind hold only defaults (CheckKinds) and are left out
+  std::string left_out;
+  for (std::string_view section : ScenarioSections()) {
+    const FieldSpec& first =
+        *std::find_if(ScenarioFields().begin(), ScenarioFields().end(),
+                      [section](const FieldSpec& f) { return f.Section() == section; });
+    if (!first.AppliesTo(s.kind)) left_out += (left_out.empty() ? "" : ", ") + std::string(section);
+  }
+  if (!left_out.empty()) {
+    out += "# Sections of another kind are left out: " + left_out + ".\n";
+  }
   for (const FieldSpec& f : ScenarioFields()) {
     if (f.Section().empty()) emit(f, "");
   }
   for (std::string_view section : ScenarioSections()) {
-    out += std::string(section) + ":\n";
+    bool header = false;
     for (const FieldSpec& f : ScenarioFields()) {
-      if (f.Section() == section) emit(f, "  ");
+      if (f.Section() != section || !f.AppliesTo(s.kind)) continue;
+      if (!header) out += std::string(section) + ":\n";
+      header = true;
+      emit(f, "  ");
     }
   }
   return out;

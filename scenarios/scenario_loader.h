@@ -2,7 +2,9 @@
 /// @file
 /// The strict scenario loader. A scenario file is a YAML map whose keys are the registry's
 /// (scenarios/scenario_fields.h): top-level `name, kind, duration_s, step_s` and the sections
-/// `coupling:, bench:, controller:, solver:, output:` holding `<field>: value`. Anything else
+/// `coupling:, bench:, vehicle:, driveline:, tyres:, road:, driver:, controller:, solver:,
+/// output:` holding `<field>: value`. `bench:` applies to `kind: bench` only, the car's sections
+/// (vehicle to driver) to `kind: vehicle` only; a key of the other kind is refused. Anything else
 /// is refused with an InputError naming file, 1-based line and column, the dotted key, what
 /// was expected and, where one is close, the nearest valid key:
 ///
@@ -12,9 +14,17 @@
 /// Refused: unknown keys, wrong types (only `true`/`false` are bools, `1.5` is not an int,
 /// a quoted "1.5" is not a number), NaN and infinities, out-of-range values, duplicate keys,
 /// a map where a value is expected and vice versa, missing required keys, malformed
-/// schedules, YAML syntax errors, several documents, an empty file; and after loading, the
-/// cross-field rules of the registry (controller needs, step_s <= duration_s, rates that are
-/// integer multiples of step_s, max > min pairs, schedule times < duration_s).
+/// schedules, lists and tables (row width, column ranges, increasing first columns, fixed end
+/// rows), unknown enum names, tyre files that cannot be opened, YAML syntax errors, several
+/// documents, an empty file; and after loading, the cross-field rules of the registry (keys of
+/// the other kind, needs of the kind and controller type, step_s <= duration_s, rates that are
+/// integer multiples of step_s, max > min pairs, schedule times < duration_s, a gear that has
+/// a ratio).
+///
+/// Paths (`tyres.file`): a relative path is resolved against the folder of the scenario file
+/// (for --set, and for a LoadScenarioString label that names no file: the current directory)
+/// and stored absolute and lexically normal, so a resolved dump written elsewhere still points
+/// at the file. The file must be a readable regular file; it is not parsed here.
 ///
 /// All functions are reentrant: no global mutable state.
 
@@ -44,9 +54,10 @@ void ApplyOverride(Scenario& s, const std::string& key_eq_value);
 /// scenario, e.g. after ApplyOverride in a sweep. Errors name s.source_file and the key.
 void ValidateScenario(const Scenario& s);
 
-/// Every key with the value used, defaults included, as a YAML file (nested maps, doubles in
-/// shortest round-trip form, a generated-file header). Loading it gives a bit-identical
-/// Scenario (source_file aside). Unset optional keys appear as comments.
+/// Every key of the scenario's kind with the value used, defaults included, as a YAML file
+/// (nested maps, doubles in shortest round-trip form, a generated-file header). Loading it
+/// gives a bit-identical Scenario (source_file aside). Unset optional keys appear as comments;
+/// sections of the other kind (which hold their defaults) are left out.
 std::string DumpResolvedYaml(const Scenario& s);
 
 /// The `awdsim keys` table: key, type, unit, default, range and rules, meaning; one row per

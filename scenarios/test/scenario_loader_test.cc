@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,7 @@
 
 #include "common/input_error.h"
 #include "scenarios/scenario_fields.h"
+#include "scenarios/test/scenario_test_util.h"
 
 namespace awdsim {
 namespace {
@@ -45,63 +47,10 @@ constexpr const char* kMinimalPi =
 
 // --- helpers --------------------------------------------------------------------------
 
-// the bits of every registered field, so two scenarios compare exactly (NaN == NaN, -0 != 0)
-std::vector<std::uint64_t> Bits(const Scenario& s) {
-  std::vector<std::uint64_t> out;
-  for (const FieldSpec& f : ScenarioFields()) {
-    std::visit(
-        [&](const auto& access) {
-          using T = std::remove_cvref_t<decltype(access.get(s))>;
-          const T& v = access.get(s);
-          if constexpr (std::is_same_v<T, double>) {
-            out.push_back(std::bit_cast<std::uint64_t>(v));
-          } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, bool>) {
-            out.push_back(static_cast<std::uint64_t>(v));
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            out.push_back(std::hash<std::string>{}(v));
-          } else {
-            out.push_back(v.points.size());
-            for (const auto& p : v.points) {
-              out.push_back(std::bit_cast<std::uint64_t>(p[0]));
-              out.push_back(std::bit_cast<std::uint64_t>(p[1]));
-            }
-          }
-        },
-        f.access);
-  }
-  return out;
-}
-
-// every registered field equal, bit for bit; names the first that differs
-void ExpectSameFields(const Scenario& a, const Scenario& b) {
-  for (const FieldSpec& f : ScenarioFields()) {
-    EXPECT_EQ(FormatFieldValue(f, a), FormatFieldValue(f, b)) << f.key;
-  }
-  EXPECT_EQ(Bits(a), Bits(b));
-}
-
-InputError LoadError(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  try {
-    LoadScenarioString(yaml, "t.yaml", overrides);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << yaml;
-  return InputError({}, "none");
-}
-
-// asserts file:line:col, key and a piece of the message
-void ExpectError(const std::string& yaml, int line, int column, const std::string& key,
-                 const std::string& text, const std::vector<std::string>& overrides = {}) {
-  SCOPED_TRACE(yaml);
-  const InputError e = LoadError(yaml, overrides);
-  EXPECT_EQ(e.where().line, line) << e.what();
-  EXPECT_EQ(e.where().column, column) << e.what();
-  EXPECT_EQ(e.where().key, key) << e.what();
-  EXPECT_THAT(e.what(), HasSubstr(text));
-  const std::string what = e.what();
-  EXPECT_EQ(what.find('\n'), std::string::npos) << "message must be one line: " << what;
-}
+using test::Bits;
+using test::ExpectError;
+using test::ExpectSameFields;
+using test::LoadError;
 
 std::string WithLine(const std::string& extra) { return std::string(kMinimal) + extra; }
 
@@ -132,13 +81,19 @@ std::size_t RegisteredIn(std::string_view section) {
 TEST(ScenarioFields, EveryStructMemberIsRegistered) {
   EXPECT_EQ(RegisteredIn("coupling"), MemberCount<CouplingParams>());
   EXPECT_EQ(RegisteredIn("bench"), MemberCount<BenchParams>());
+  EXPECT_EQ(RegisteredIn("vehicle"), MemberCount<VehicleParams>());
+  EXPECT_EQ(RegisteredIn("driveline"), MemberCount<DrivelineParams>());
+  EXPECT_EQ(RegisteredIn("tyres"), MemberCount<TyreSetup>());
+  EXPECT_EQ(RegisteredIn("road"), MemberCount<RoadParams>());
+  EXPECT_EQ(RegisteredIn("driver"), MemberCount<DriverParams>());
   EXPECT_EQ(RegisteredIn("controller"), MemberCount<ControllerParams>());
   EXPECT_EQ(RegisteredIn("solver"), MemberCount<SolverParams>());
   EXPECT_EQ(RegisteredIn("output"), MemberCount<OutputParams>());
   // top level: the plain keys, one member per section, and source_file (not a key)
   EXPECT_EQ(RegisteredIn("") + ScenarioSections().size() + 1, MemberCount<Scenario>());
   EXPECT_EQ(ScenarioSections(),
-            (std::vector<std::string_view>{"coupling", "bench", "controller", "solver", "output"}));
+            (std::vector<std::string_view>{"coupling", "bench", "vehicle", "driveline", "tyres",
+                                           "road", "driver", "controller", "solver", "output"}));
 }
 
 TEST(ScenarioFields, KeysAreUniqueAndTheIssueKeysExist) {
@@ -242,13 +197,16 @@ TEST(ScenarioLoader, AcceptsBlockSchedulesQuotedStringsAndExplicitDocument) {
 
 // --- dump -> load -----------------------------------------------------------------------
 
-// a scenario with every field away from its default: random mantissas (seeded), flipped
-// bools, shifted ints, schedules with non-decimal values; rates stay multiples of step_s
-Scenario Perturbed(std::uint64_t seed) {
-  Scenario s = LoadScenarioString(kMinimalPi, "pi.yaml");
+// a scenario of `kind` with every field of that kind away from its default: random mantissas
+// (seeded), flipped bools, shifted ints and enums, scaled lists and tables, schedules and
+// tables with non-decimal values; rates stay multiples of step_s, tables keep their row rules
+Scenario Perturbed(std::uint64_t seed, const std::string& kind) {
+  Scenario s =
+      LoadScenarioString(kind == "bench" ? kMinimalPi : test::kMinimalVehiclePi, "pi.yaml");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> factor(1.0, 1.001);
   for (const FieldSpec& f : ScenarioFields()) {
+    if (!f.AppliesTo(kind)) continue;  // other kinds keep their defaults (or are refused)
     std::visit(
         [&](const auto& access) {
           using T = std::remove_cvref_t<decltype(access.get(s))>;
@@ -257,9 +215,18 @@ Scenario Perturbed(std::uint64_t seed) {
             if (std::isnan(v)) v = 3.0e12;
             v = v == 0.0 ? 0.1 * factor(rng) - 0.1 : v * factor(rng);
           } else if constexpr (std::is_same_v<T, int>) {
-            v += 1;
+            v = v > 1 ? v - 1 : v + 1;  // stays within [1, max] ranges such as max_order
           } else if constexpr (std::is_same_v<T, bool>) {
             v = !v;
+          } else if constexpr (std::is_enum_v<T>) {
+            v = static_cast<T>(f.enum_values[1].second);  // the second name (default: first)
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            for (double& x : v) x *= factor(rng);
+          } else if constexpr (std::is_same_v<T, std::vector<std::array<double, 2>>> ||
+                               std::is_same_v<T, std::vector<std::array<double, 5>>>) {
+            for (auto& row : v) {
+              for (double& x : row) x *= factor(rng);
+            }
           }
         },
         f.access);
@@ -272,20 +239,34 @@ Scenario Perturbed(std::uint64_t seed) {
   s.controller.stiffness_schedule.points = {{0.0, 1e12 / 3}, {0.1 + 0.2, 2e12 / 7}};
   s.controller.pressure_setpoint_schedule.points = {{0.0, 0.0}, {1.0 / 3, 5e6 / 3}};
   s.name = "rt-1.x_Y";
+  if (kind == "vehicle") {
+    s.vehicle.ackermann_fraction = 0.5 * factor(rng);  // [0, 1]: 1 * factor would leave it
+    s.driveline.throttle_map = {{0.0, 0.0}, {1.0 / 3, 0.1 + 0.2}, {0.7, 0.1 + 0.2}, {1.0, 1.0}};
+    s.road.patches = {{-1.0 / 3, 10.0 / 3, -5.0 / 7, 5.0 / 7, 0.3}, {0.1, 0.1, -0.0, 0.0, 1e-300}};
+    s.road.surface = "snow";
+    s.driver.throttle_schedule.points = {{0.0, 1.0 / 3}, {0.1 + 0.2, 1.0}};
+    s.driver.brake_torque_schedule.points = {{0.0, 0.0}, {1.0 / 7, 1e3 / 3}};
+    s.driver.steer_schedule.points = {{0.0, -0.1 / 3}, {2.0 / 3, 0.2}};
+    s.driver.circle_radius_m = -100.0 / 3;
+    s.tyres.file = test::SourceTyreFile();  // a given path is stored absolute
+  }
   return s;
 }
 
 TEST(ScenarioLoader, DumpThenLoadIsBitIdentical) {
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const Scenario original = Perturbed(seed);
-    ASSERT_NO_THROW(ValidateScenario(original));
-    const std::string dump = DumpResolvedYaml(original);
-    const Scenario reloaded = LoadScenarioString(dump, "resolved.yaml");
-    ExpectSameFields(original, reloaded);
-    // and the dump of the reload is the same text (apart from the source name)
-    Scenario again = reloaded;
-    again.source_file = original.source_file;
-    EXPECT_EQ(DumpResolvedYaml(again), dump);
+  for (const std::string kind : {"bench", "vehicle"}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE(kind + " " + std::to_string(seed));
+      const Scenario original = Perturbed(seed, kind);
+      ASSERT_NO_THROW(ValidateScenario(original));
+      const std::string dump = DumpResolvedYaml(original);
+      const Scenario reloaded = LoadScenarioString(dump, "resolved.yaml");
+      ExpectSameFields(original, reloaded);
+      // and the dump of the reload is the same text (apart from the source name)
+      Scenario again = reloaded;
+      again.source_file = original.source_file;
+      EXPECT_EQ(DumpResolvedYaml(again), dump);
+    }
   }
 }
 
@@ -297,8 +278,14 @@ TEST(ScenarioLoader, DumpKeepsDefaultsAndUnsetKeys) {
   EXPECT_THAT(dump, HasSubstr("  stiffness_schedule: [[0, 1e+12], [1, 3e+12]]\n"));
   EXPECT_THAT(dump, HasSubstr("  pressure_setpoint_schedule: []\n"));
   EXPECT_THAT(dump, HasSubstr("  # gain_s_m3: unset\n"));
+  // the car's sections do not apply to a bench run: left out (they hold their defaults)
+  EXPECT_THAT(dump, HasSubstr("# Sections of another kind are left out: vehicle, driveline, "
+                              "tyres, road, driver.\n"));
+  EXPECT_THAT(dump, Not(HasSubstr("\ndriveline:")));
   for (const FieldSpec& f : ScenarioFields()) {
-    EXPECT_THAT(dump, HasSubstr(std::string(f.Leaf()) + ":")) << f.key;
+    if (f.AppliesTo("bench")) {
+      EXPECT_THAT(dump, HasSubstr(std::string(f.Leaf()) + ":")) << f.key;
+    }
   }
   ExpectSameFields(LoadScenarioString(dump, "resolved.yaml"), s);
 }
@@ -354,7 +341,8 @@ TEST(ScenarioLoaderErrors, WrongTypes) {
               "expected true or false, got 'yes'");
   ExpectError(WithLine("coupling:\n  ideal: 1\n"), 9, 10, "coupling.ideal",
               "expected true or false, got '1'");
-  ExpectError(WithLine("kind: [bench]\n"), 8, 7, "kind", "expected one of bench, got a sequence");
+  ExpectError(WithLine("kind: [bench]\n"), 8, 7, "kind",
+              "expected one of bench | vehicle, got a sequence");
   ExpectError(WithLine("coupling:\n  adc_bits: 99999999999\n"), 9, 13, "coupling.adc_bits",
               "outside the range of an int");
 }
@@ -391,7 +379,7 @@ TEST(ScenarioLoaderErrors, OutOfRange) {
 }
 
 TEST(ScenarioLoaderErrors, StringRules) {
-  ExpectError(WithLine("kind: vehicle\n"), 8, 7, "kind", "expected one of bench, got 'vehicle'");
+  ExpectError(WithLine("kind: car\n"), 8, 7, "kind", "expected one of bench | vehicle, got 'car'");
   ExpectError("name: my run\nduration_s: 1\n", 1, 7, "name",
               "expected a string matching [A-Za-z0-9_.-]+, got 'my run'");
   ExpectError("name: ..\nduration_s: 1\n", 1, 7, "name", "expected a name, got '..'");

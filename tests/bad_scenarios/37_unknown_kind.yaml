@@ -1,4 +1,4 @@
-# expect: key 'kind': expected one of bench, got 'vehicle'
+# expect: key 'kind': expected one of bench | vehicle, got 'car'
 # line: 10
 name: unknown_kind
 duration_s: 4
@@ -7,4 +7,4 @@ bench:
 controller:
   type: open_loop
   stiffness_schedule: [[0, 1.0e12], [1, 3.0e12]]
-kind: vehicle
+kind: car
