@@ -1,4 +1,8 @@
 awdsim_library(awdsim_sim
-  SOURCES bench_simulation.cc bench_metrics.cc run_scenario.cc
+  SOURCES bench_simulation.cc bench_metrics.cc car_simulation.cc car_metrics.cc run_scenario.cc
   DEPS awdsim_scenarios awdsim_coupling awdsim_controllers awdsim_numerics awdsim_metrics
-       awdsim_output)
+       awdsim_output
+       awdsim_driveline awdsim_tyres awdsim_vehicle)
+# the tyre file a car scenario uses unless it names one (tyres.file)
+target_compile_definitions(awdsim_sim PRIVATE
+  AWDSIM_DEFAULT_TYRE_FILE="${PROJECT_SOURCE_DIR}/tyres/data/TNO_car205_60R15.tir")

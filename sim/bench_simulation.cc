@@ -119,6 +119,7 @@ BenchSimulation::BenchSimulation(const Scenario& scenario)
   options.absolute_tolerance[kSlipAngle] = 1e-6;
   options.max_steps = scenario.solver.max_steps_per_macro_step;
   options.initial_step_s = scenario.solver.initial_step_s;
+  options.max_order = scenario.solver.max_order;
   solver_ = std::make_unique<CvodeSolver>(plant_.get(), 0.0, y0, options);
   valve_.Reset();
   sensor_.Reset(p0);

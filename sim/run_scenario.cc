@@ -62,6 +62,22 @@ std::string TimeseriesCsv(const SignalTable& signals, int decimation) {
 
 RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
   const auto start = std::chrono::steady_clock::now();
+  if (scenario.kind == "vehicle") {
+    CarSimulation car(scenario);
+    car.Run();
+    RunReport report;
+    report.car_metrics = ComputeCarMetrics(car);
+    report.health = car.health();
+    if (files) {
+      files->timeseries_csv = TimeseriesCsv(car.signals(), scenario.output.decimation);
+      files->metrics_json = CarMetricsJson(car, report.car_metrics);
+      files->resolved_yaml = DumpResolvedYaml(scenario);
+    }
+    report.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.summary = CarSummary(car, report.car_metrics, report.wall_time_s);
+    return report;
+  }
   BenchSimulation sim(scenario);
   sim.Run();
   RunReport report;

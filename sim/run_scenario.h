@@ -8,6 +8,7 @@
 
 #include "scenarios/scenario.h"
 #include "sim/bench_metrics.h"
+#include "sim/car_metrics.h"
 
 namespace awdsim {
 
@@ -18,7 +19,8 @@ struct RunFiles {
 };
 
 struct RunReport {
-  BenchMetrics metrics;
+  BenchMetrics metrics;    ///< kind bench
+  CarMetrics car_metrics;  ///< kind vehicle
   RunHealth health;
   double wall_time_s{0.0};  ///< simulation + output formatting, not the disk writes
   std::string summary;      ///< the short human-readable summary the CLI prints

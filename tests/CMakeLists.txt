@@ -4,6 +4,8 @@ awdsim_test(scenario_tests
   SOURCES bench_closed_form_test.cc bench_pi_test.cc convergence_test.cc
   DEPS awdsim_sim)
 
+awdsim_test(car_tests SOURCES car_test.cc DEPS awdsim_sim)
+
 awdsim_test(cli_test SOURCES cli_test.cc DEPS awdsim_common)
 target_compile_definitions(cli_test PRIVATE AWDSIM_EXE="$<TARGET_FILE:awdsim>")
 add_dependencies(cli_test awdsim)

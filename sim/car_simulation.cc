@@ -1,0 +1,296 @@
+#include "sim/car_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "common/input_error.h"
+#include "tyres/tir_file.h"
+
+namespace awdsim {
+namespace {
+
+enum Column : std::size_t {
+  kColTime,
+  kColSpeed,
+  kColAccel,
+  kColEngineSpeed,
+  kColEngineTorque,
+  kColThrottle,
+  kColFrontTorque,
+  kColRearTorque,
+  kColCouplingTorque,
+  kColSlip,
+  kColWheelSpeed,                      // 4 columns FL, FR, RL, RR
+  kColSlipRatio = kColWheelSpeed + 4,  // 4
+  kColFz = kColSlipRatio + 4,          // 4
+  kColYawRate = kColFz + 4,
+  kColX,
+  kColY,
+  kColSteer,
+  kColPressure,
+  kColPressureMeasured,
+  kColSetpoint,
+  kColStiffnessCmd,
+  kColStiffness,
+  kColPressureMax,
+  kColSaturated,
+  kColCount
+};
+
+constexpr const char* kCorner[4] = {"fl", "fr", "rl", "rr"};
+
+long Ratio(double period_s, double step_s) { return std::lround(period_s / step_s); }
+
+// the tyre of one axle: the scenario's .tir file, rear radius scaled for worn/odd tyres,
+// slip stiffness scaled for loose surfaces
+MagicFormulaTyre MakeTyre(const Scenario& s, bool rear) {
+  TyreProperties p = LoadTirFile(s.tyres.file.empty() ? AWDSIM_DEFAULT_TYRE_FILE : s.tyres.file);
+  if (rear) p.unloaded_radius_m *= s.tyres.rear_radius_scale;
+  p.lkx *= s.tyres.slip_stiffness_scale;
+  return MagicFormulaTyre(p);
+}
+
+Road MakeRoad(const Scenario& s) {
+  const double mu = std::isnan(s.road.mu) ? SurfaceMu(s.road.surface) : s.road.mu;
+  std::vector<FrictionPatch> patches;
+  for (const auto& r : s.road.patches) patches.push_back({r[0], r[1], r[2], r[3], r[4]});
+  return Road(mu, std::move(patches));
+}
+
+// the driving resistance at speed v on a level road: aerodynamic drag and rolling resistance
+double ResistanceForce_N(const VehicleParams& v, double speed_m_s) {
+  return 0.5 * v.air_density_kg_m3 * v.drag_area_m2 * speed_m_s * speed_m_s +
+         v.rolling_resistance_coeff * v.mass_kg * v.gravity_m_s2;
+}
+
+}  // namespace
+
+std::vector<std::string> CarSimulation::ChannelNames() {
+  std::vector<std::string> n = {"time_s",
+                                "vehicle_speed_m_s",
+                                "longitudinal_accel_m_s2",
+                                "engine_speed_rad_s",
+                                "engine_torque_Nm",
+                                "throttle",
+                                "front_axle_torque_Nm",
+                                "rear_axle_torque_Nm",
+                                "coupling_torque_Nm",
+                                "slip_speed_rad_s"};
+  for (const char* c : kCorner) n.push_back(std::string("wheel_speed_") + c + "_rad_s");
+  for (const char* c : kCorner) n.push_back(std::string("slip_ratio_") + c);
+  for (const char* c : kCorner) n.push_back(std::string("wheel_load_") + c + "_N");
+  for (const char* name :
+       {"yaw_rate_rad_s", "position_x_m", "position_y_m", "steer_angle_rad", "pressure_Pa",
+        "pressure_measured_Pa", "pressure_setpoint_Pa", "stiffness_cmd_Pa_s_m3",
+        "stiffness_Pa_s_m3", "pressure_max_Pa", "valve_saturated"})
+    n.push_back(name);
+  return n;
+}
+
+CarSimulation::CarSimulation(const Scenario& scenario)
+    : scenario_(scenario),
+      front_tyre_(MakeTyre(scenario, false)),
+      rear_tyre_(MakeTyre(scenario, true)),
+      road_(MakeRoad(scenario)),
+      chassis_(scenario.vehicle, scenario.step_s),
+      driveline_(scenario.driveline, scenario.coupling, front_tyre_, rear_tyre_),
+      valve_(scenario.coupling),
+      sensor_(scenario.coupling),
+      controller_(MakeController(scenario.controller)),
+      signals_(ChannelNames(),
+               static_cast<std::size_t>(std::lround(scenario.duration_s / scenario.step_s)) + 1) {
+  const double h = scenario.step_s;
+  steps_total_ = static_cast<long>(signals_.rows()) - 1;
+  adc_every_ = Ratio(scenario.coupling.adc_period_s, h);
+  controller_every_ = Ratio(scenario.controller.sample_time_s, h);
+  stepper_every_ = Ratio(scenario.coupling.stepper_step_period_s, h);
+
+  // the car rolls straight at the start speed in steady state: no start-up transient
+  const double v0 = scenario.driver.initial_speed_m_s;
+  chassis_.SetInitialState(0.0, 0.0, 0.0, v0);
+  chassis_.SetSteeringWheelAngle(SteeringWheelAngle(0.0));
+  valve_.Reset();
+  controller_->Reset();
+  SetGround(inputs_);
+  inputs_.valve_stiffness_Pa_s_m3 =
+      valve_.Stiffness_Pa_s_m3(scenario.coupling.oil_temperature_degC);
+  const DrivelineSteadyState steady =
+      driveline_.SolveSteadyState(inputs_, ResistanceForce_N(scenario.vehicle, v0));
+  cruise_throttle_ = steady.throttle;
+  scheduled_throttle_ = cruise_throttle_;
+  inputs_.throttle = cruise_throttle_;
+  driveline_.SetInputs(inputs_);
+
+  CvodeOptions options;
+  options.relative_tolerance = scenario.solver.relative_tolerance;
+  options.absolute_tolerance = driveline_.DefaultAbsoluteTolerance();
+  options.max_steps = scenario.solver.max_steps_per_macro_step;
+  options.initial_step_s = scenario.solver.initial_step_s;
+  options.stop_at_outputs = true;
+  options.max_order = scenario.solver.max_order;
+  solver_ = std::make_unique<CvodeSolver>(&driveline_, 0.0, steady.state, options);
+  sensor_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
+}
+
+CarSimulation::~CarSimulation() = default;
+
+double CarSimulation::Throttle(double t_s) const {
+  const Schedule& sched = scenario_.driver.throttle_schedule;
+  // before the first breakpoint the driver holds the cruise throttle of the start speed
+  if (sched.empty() || t_s < sched.points.front()[0]) return cruise_throttle_;
+  return sched.ValueAt(t_s);
+}
+
+double CarSimulation::SteeringWheelAngle(double t_s) const {
+  const DriverParams& d = scenario_.driver;
+  if (!std::isnan(d.circle_radius_m)) {
+    // path follower: the kinematic (Ackermann) angle of the circle plus yaw-rate feedback,
+    // Δδ_road = (L/v)·(v/R − r) (the kinematic bicycle r = v·δ/L turned around)
+    const double v = std::max(chassis_.Speed_m_s(), 1.0);
+    const double yaw_rate_error = v / d.circle_radius_m - chassis_.YawRate_rad_s();
+    return chassis_.SteeringWheelAngleForRadius_rad(d.circle_radius_m) +
+           scenario_.vehicle.steering_ratio * scenario_.vehicle.wheelbase_m / v * yaw_rate_error;
+  }
+  return d.steer_schedule.empty() ? 0.0 : d.steer_schedule.ValueAt(t_s);
+}
+
+double CarSimulation::SpeedHoldThrottle() const {
+  // the circle's path follower also holds the start speed: a proportional throttle correction
+  // of kSpeedGain per m/s (full throttle for a 5 m/s shortfall)
+  constexpr double kSpeedGain_s_m = 0.2;
+  if (std::isnan(scenario_.driver.circle_radius_m)) return 0.0;
+  return kSpeedGain_s_m * (scenario_.driver.initial_speed_m_s - chassis_.Speed_m_s());
+}
+
+void CarSimulation::SetGround(DrivelineInputs& in) const {
+  const auto wheels = chassis_.Wheels();
+  for (int i = 0; i < 4; ++i) {
+    const auto& w = wheels[static_cast<std::size_t>(i)];
+    const MagicFormulaTyre& tyre = i < 2 ? front_tyre_ : rear_tyre_;
+    WheelGround& g = in.ground[static_cast<std::size_t>(i)];
+    g.vx_m_s = w.vx_m_s;
+    g.vy_m_s = w.vy_m_s;
+    g.fz_N = w.fz_N;
+    g.mu_road = road_.MuAt(w.x_m, w.y_m);
+    g.loaded_radius_m = tyre.LoadedRadius_m(w.fz_N);
+  }
+}
+
+void CarSimulation::Log(long k, const DrivelineOutputs& out) {
+  std::span<double> row = signals_.Row(static_cast<std::size_t>(k));
+  row[kColTime] = static_cast<double>(k) * scenario_.step_s;
+  row[kColSpeed] = chassis_.Speed_m_s();
+  row[kColAccel] = chassis_.LongitudinalAccel_m_s2();
+  row[kColEngineSpeed] = out.engine_speed_rad_s;
+  row[kColEngineTorque] = out.engine_torque_Nm;
+  row[kColThrottle] = inputs_.throttle;
+  row[kColFrontTorque] = out.front_axle_torque_Nm;
+  row[kColRearTorque] = out.rear_axle_torque_Nm;
+  row[kColCouplingTorque] = out.coupling_torque_Nm;
+  row[kColSlip] = out.coupling_slip_rad_s;
+  for (std::size_t i = 0; i < 4; ++i) {
+    row[kColWheelSpeed + i] = out.wheel_speed_rad_s[i];
+    row[kColSlipRatio + i] = out.slip_ratio[i];
+    row[kColFz + i] = inputs_.ground[i].fz_N;
+  }
+  row[kColYawRate] = chassis_.YawRate_rad_s();
+  row[kColX] = chassis_.X_m();
+  row[kColY] = chassis_.Y_m();
+  row[kColSteer] = chassis_.Wheels()[0].steer_rad;
+  row[kColPressure] = out.pressure_Pa;
+  row[kColPressureMeasured] = sensor_.Measured_Pa();
+  row[kColSetpoint] = command_.pressure_setpoint_Pa;
+  row[kColStiffnessCmd] = command_.stiffness_cmd_Pa_s_m3;
+  row[kColStiffness] = inputs_.valve_stiffness_Pa_s_m3;
+  row[kColPressureMax] = out.pressure_max_Pa;
+  row[kColSaturated] = saturated_ ? 1.0 : 0.0;
+}
+
+void CarSimulation::Run() {
+  const double h = scenario_.step_s;
+  const CouplingParams& cp = scenario_.coupling;
+  const DrivelineParams& dp = scenario_.driveline;
+  const Schedule& brakes = scenario_.driver.brake_torque_schedule;
+  for (long k = 0; k <= steps_total_; ++k) {
+    const double t = static_cast<double>(k) * h;
+    // 3. the driver; the chassis reports each wheel's ground (held over the step)
+    chassis_.SetSteeringWheelAngle(SteeringWheelAngle(t));
+    const double scheduled_before = scheduled_throttle_;
+    const double brake_before = inputs_.brake_torque_Nm[0];
+    const double stiffness_before = inputs_.valve_stiffness_Pa_s_m3;
+    const std::array<WheelGround, 4> ground_before = inputs_.ground;
+    SetGround(inputs_);
+    // first-order hold: the ground data extrapolated with their last step's rate, so they join
+    // up continuously at the next boundary (DrivelineInputs)
+    inputs_.ground_time_s = t;
+    for (std::size_t i = 0; i < 4 && k > 0; ++i) {
+      inputs_.ground_rate[i].vx_m_s2 = (inputs_.ground[i].vx_m_s - ground_before[i].vx_m_s) / h;
+      inputs_.ground_rate[i].vy_m_s2 = (inputs_.ground[i].vy_m_s - ground_before[i].vy_m_s) / h;
+      inputs_.ground_rate[i].fz_N_s = (inputs_.ground[i].fz_N - ground_before[i].fz_N) / h;
+    }
+    scheduled_throttle_ = Throttle(t);
+    inputs_.throttle = std::clamp(scheduled_throttle_ + SpeedHoldThrottle(), 0.0, 1.0);
+    const double front_brake_Nm = brakes.empty() ? 0.0 : brakes.ValueAt(t);
+    const double rear_brake_Nm = scenario_.driver.rear_brake_ratio * front_brake_Nm;
+    inputs_.brake_torque_Nm = {front_brake_Nm, front_brake_Nm, rear_brake_Nm, rear_brake_Nm};
+    driveline_.SetInputs(inputs_);
+    const DrivelineOutputs out0 = driveline_.Evaluate(solver_->state());
+
+    // 1. the A/D samples the pressure; the controller samples what the ECU sees
+    if (k % adc_every_ == 0) sensor_.Sample(out0.pressure_Pa);
+    if (k % controller_every_ == 0) {
+      EcuInputs in;
+      in.time_s = t;
+      in.pressure_measured_Pa = sensor_.Measured_Pa();
+      // the ECU's differential speed from the wheel speeds (propshaft twist neglected)
+      in.slip_speed_rad_s =
+          dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
+          dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
+      in.oil_temperature_degC = cp.oil_temperature_degC;
+      in.stepper_position_steps = valve_.stepper().PositionSteps();
+      command_ = controller_->Step(in);
+      valve_.Command(command_.stiffness_cmd_Pa_s_m3, cp.oil_temperature_degC,
+                     command_.valve_powered);
+      saturated_ = command_.output_limited ||
+                   valve_.LimitedCommand_Pa_s_m3() != command_.stiffness_cmd_Pa_s_m3;
+      if (saturated_) ++health_.valve_saturated_samples;
+    }
+    // 2. the stepper moves the needle
+    if (k % stepper_every_ == 0) valve_.Tick();
+    inputs_.valve_stiffness_Pa_s_m3 = valve_.Stiffness_Pa_s_m3(cp.oil_temperature_degC);
+    driveline_.SetInputs(inputs_);
+    // a discrete jump (a throttle or brake breakpoint, a needle step) restarts CVODE; the
+    // chassis-held ground data and the path follower's corrections change a little every step
+    // and do not (the stop time at t + h makes them apply from exactly t)
+    if (k > 0 &&
+        (scheduled_throttle_ != scheduled_before || inputs_.brake_torque_Nm[0] != brake_before ||
+         inputs_.valve_stiffness_Pa_s_m3 != stiffness_before))
+      solver_->Reinit(t);
+
+    // 6. log the state at t
+    Log(k, out0);
+    if (k == steps_total_) break;
+
+    // 4. driveline + coupling to t + h
+    solver_->AdvanceTo(static_cast<double>(k + 1) * h);
+    if (!solver_->state().allFinite())
+      throw SimulationError("driveline state became non-finite at t = " + std::to_string(t + h) +
+                            " s");
+    const DrivelineOutputs out1 = driveline_.Evaluate(solver_->state(), t + h);
+    // 5. step-averaged tyre forces to the chassis, which steps to t + h
+    std::array<TyreForces, 4> average;
+    for (std::size_t i = 0; i < 4; ++i) {
+      average[i].fx_N = 0.5 * (out0.tyre[i].fx_N + out1.tyre[i].fx_N);
+      average[i].fy_N = 0.5 * (out0.tyre[i].fy_N + out1.tyre[i].fy_N);
+      average[i].mz_Nm = 0.5 * (out0.tyre[i].mz_Nm + out1.tyre[i].mz_Nm);
+    }
+    chassis_.Step(average);
+    ++health_.macro_steps;
+  }
+  health_.cvode = solver_->Stats();
+  health_.needle_travel_steps = valve_.stepper().StepsTravelled();
+}
+
+}  // namespace awdsim

@@ -1,0 +1,86 @@
+#pragma once
+/// @file
+/// CarSimulation: the co-simulation master for the whole car (kind vehicle): the ODE chassis
+/// (vehicle/), the driveline with the coupling and the tyres' wheel spin and slip as one stiff
+/// CVODE state (driveline/, coupling/, tyres/), and the ECU-side controller seeing only the
+/// A/D pressure and bus signals (controllers/). One object per run, no global state.
+///
+/// One macro step h (DESIGN.md, CONVENTIONS.md "one place advances time"):
+///   1. the A/D samples the pressure, the controller samples its inputs (zero-order hold)
+///   2. the valve actuator moves toward the command (stepper)
+///   3. the driver sets throttle, brakes and steering; the chassis reports each wheel's ground
+///      velocity, load and the road friction under it
+///   4. the driveline + coupling integrate to t + h with those held (CVODE, stop time at t + h;
+///      a restart only where a discrete input jumps: throttle, brake, valve stiffness)
+///   5. the tyre forces averaged over the step (trapezoid of its two ends) go to the chassis;
+///      ODE steps the chassis to t + h
+///   6. signals are logged
+/// The chassis velocities are held over the step (a first-order hold error O(h), which the
+/// convergence test bounds as step_s halves).
+
+#include <memory>
+#include <optional>
+
+#include "controllers/controller.h"
+#include "coupling/pressure_sensor_chain.h"
+#include "coupling/valve_actuator.h"
+#include "driveline/driveline_model.h"
+#include "numerics/cvode_solver.h"
+#include "scenarios/scenario.h"
+#include "sim/bench_simulation.h"
+#include "sim/signal_table.h"
+#include "tyres/magic_formula_tyre.h"
+#include "vehicle/chassis.h"
+#include "vehicle/road.h"
+
+namespace awdsim {
+
+class CarSimulation {
+ public:
+  /// Channel names, in column order. time_s first.
+  static std::vector<std::string> ChannelNames();
+
+  /// The scenario must have been validated by the loader (kind vehicle). Throws InputError for
+  /// a bad tyre file, SimulationError if no steady rolling state exists at the start speed.
+  explicit CarSimulation(const Scenario& scenario);
+  ~CarSimulation();
+
+  /// Runs the whole scenario. Throws SimulationError on numerical failure.
+  void Run();
+
+  const SignalTable& signals() const { return signals_; }
+  const RunHealth& health() const { return health_; }
+  const Scenario& scenario() const { return scenario_; }
+  /// The accelerator that holds the start speed (before the first throttle breakpoint).
+  double cruise_throttle() const { return cruise_throttle_; }
+
+ private:
+  double Throttle(double t_s) const;
+  double SteeringWheelAngle(double t_s) const;
+  double SpeedHoldThrottle() const;
+  void SetGround(DrivelineInputs& in) const;
+  void Log(long k, const DrivelineOutputs& out);
+
+  Scenario scenario_;
+  MagicFormulaTyre front_tyre_;
+  MagicFormulaTyre rear_tyre_;
+  Road road_;
+  Chassis chassis_;
+  DrivelineModel driveline_;
+  ValveActuator valve_;
+  PressureSensorChain sensor_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<CvodeSolver> solver_;
+  SignalTable signals_;
+  RunHealth health_;
+
+  long steps_total_{0};
+  long adc_every_{1}, controller_every_{1}, stepper_every_{1};
+  double cruise_throttle_{0.0};
+  double scheduled_throttle_{0.0};  // the driver's schedule (or cruise), before corrections
+  ValveCommand command_;
+  bool saturated_{false};
+  DrivelineInputs inputs_;
+};
+
+}  // namespace awdsim

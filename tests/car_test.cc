@@ -1,0 +1,168 @@
+// The whole car (kind vehicle) against kinematics and limits, the thesis's qualitative findings,
+// and convergence as the macro step halves.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bench_test_util.h"
+#include "sim/car_metrics.h"
+#include "sim/car_simulation.h"
+#include "tyres/magic_formula_tyre.h"
+#include "tyres/tir_file.h"
+
+namespace awdsim {
+namespace {
+
+using test::SourcePath;
+
+struct CarRun {
+  std::vector<double> t, speed, front_torque, rear_torque, coupling_torque, yaw_rate, pressure;
+  std::vector<std::vector<double>> wheel_speed, wheel_load;
+  CarMetrics metrics;
+};
+
+CarRun RunCar(const std::string& file, const std::vector<std::string>& overrides = {}) {
+  CarSimulation sim(LoadScenarioFile(SourcePath("scenarios/vehicle/" + file), overrides));
+  sim.Run();
+  const SignalTable& tab = sim.signals();
+  CarRun r;
+  r.t = tab.Column(tab.Index("time_s"));
+  r.speed = tab.Column(tab.Index("vehicle_speed_m_s"));
+  r.front_torque = tab.Column(tab.Index("front_axle_torque_Nm"));
+  r.rear_torque = tab.Column(tab.Index("rear_axle_torque_Nm"));
+  r.coupling_torque = tab.Column(tab.Index("coupling_torque_Nm"));
+  r.yaw_rate = tab.Column(tab.Index("yaw_rate_rad_s"));
+  r.pressure = tab.Column(tab.Index("pressure_Pa"));
+  for (const char* c : {"fl", "fr", "rl", "rr"}) {
+    r.wheel_speed.push_back(tab.Column(tab.Index(std::string("wheel_speed_") + c + "_rad_s")));
+    r.wheel_load.push_back(tab.Column(tab.Index(std::string("wheel_load_") + c + "_N")));
+  }
+  r.metrics = ComputeCarMetrics(sim);
+  return r;
+}
+
+// In a steady circle at low speed with the coupling open, each axle rolls at its own path
+// radius: v_front/v_rear = sqrt(1 + (L/R)²), R the rear axle's radius (issue 3: within 1 %).
+TEST(Car, CircleFrontRearSpeedRatioIsKinematic) {
+  const CarRun r = RunCar("circle_tight.yaml", {"driveline.coupling_type=open"});
+  const MagicFormulaTyre tyre(LoadTirFile(SourcePath("tyres/data/TNO_car205_60R15.tir")));
+  const VehicleParams v;
+  const std::size_t i = r.t.size() - 1;  // steady by the end (8 s)
+  const auto ground_speed = [&](int w) {
+    return r.wheel_speed[w][i] * tyre.EffectiveRollingRadius_m(r.wheel_load[w][i]);
+  };
+  const double front = 0.5 * (ground_speed(0) + ground_speed(1));
+  const double rear = 0.5 * (ground_speed(2) + ground_speed(3));
+  const double rear_radius = rear / r.yaw_rate[i];
+  const double kinematic = std::sqrt(1.0 + std::pow(v.wheelbase_m / rear_radius, 2));
+  // the tyres' small longitudinal slips (front driving, ~1e−3) sit well inside the 1 %
+  EXPECT_NEAR(front / rear, kinematic, 0.01 * (kinematic - 1.0) + 2e-3);
+  EXPECT_NEAR(rear_radius, 10.0, 0.5);  // the path follower holds the circle
+}
+
+// With the coupling open all drive is at the front; the rear axle only accelerates its own
+// rotating parts (< 1 % of the front torque).
+TEST(Car, OpenCouplingDrivesTheFrontOnly) {
+  const CarRun r =
+      RunCar("launch_tarmac_2nd_30kmh.yaml", {"driveline.coupling_type=open", "duration_s=3"});
+  double front_peak = 0.0, rear_peak = 0.0;
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    front_peak = std::max(front_peak, std::abs(r.front_torque[i]));
+    rear_peak = std::max(rear_peak, std::abs(r.rear_torque[i]));
+  }
+  EXPECT_GT(front_peak, 500.0);
+  EXPECT_LT(rear_peak, 0.01 * front_peak);
+}
+
+// A locked coupling splits the drive by the axles' grip: at full throttle on tarmac the rear
+// share approaches the static rear load share plus the load transfer, more than the Haldex
+// coupling gives with the valve open before the launch.
+TEST(Car, LockedCouplingSharesTorqueLikeOneShaft) {
+  const CarRun locked =
+      RunCar("launch_tarmac_2nd_30kmh.yaml", {"driveline.coupling_type=locked", "duration_s=3"});
+  const VehicleParams v;
+  EXPECT_GT(locked.metrics.rear_torque_share, 1.0 - v.front_weight_fraction - 0.05);
+  EXPECT_LT(locked.metrics.rear_torque_share, 0.6);
+}
+
+// The thesis's launches: on gravel the front slips more than on tarmac, and the coupling's
+// pressure (driven by the slip) builds faster (ch. 7.2, appendix C).
+TEST(Car, GravelSlipsMoreAndBuildsPressureFasterThanTarmac) {
+  const CarRun tarmac = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=3"});
+  const CarRun gravel = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=3"});
+  EXPECT_GT(gravel.metrics.peak_front_slip_ratio, 1.5 * tarmac.metrics.peak_front_slip_ratio);
+  const auto pressure_at = [](const CarRun& r, double t) {
+    return test::Interp(r.t, r.pressure, t);
+  };
+  EXPECT_GT(pressure_at(gravel, 0.7), pressure_at(tarmac, 0.7));
+  // so the rear torque reaches its level sooner on gravel (tarmac: slowly, ch. 7.2)
+  EXPECT_LT(gravel.metrics.rear_torque_build_up_time_s, tarmac.metrics.rear_torque_build_up_time_s);
+}
+
+// Worn rear tyres roll faster: the rear of the coupling overtakes the front, and torque can
+// only flow from the faster shaft to the slower — on average the coupling cannot drive the
+// rear axle; it brakes it instead (thesis ch. 4, "special problems"). Only while the front
+// wheels spin up at the throttle step does the front briefly overtake.
+TEST(Car, WornRearTyresGetNoDriveThroughTheCoupling) {
+  const CarRun r = RunCar("worn_rear_tyres.yaml", {"duration_s=3"});
+  double coupling_sum = 0.0, rear_sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (r.t[i] < 0.5) continue;
+    coupling_sum += r.coupling_torque[i];
+    rear_sum += r.rear_torque[i];
+    ++n;
+  }
+  EXPECT_LT(coupling_sum / n, 0.0);
+  EXPECT_LT(rear_sum / n, 0.0);
+  EXPECT_LT(r.metrics.rear_torque_share, 0.0);
+}
+
+// Braking with the valve opened: the coupling lets go. The open valve still lets the pump build
+// p_f + k·ω·δ_min, which at the braking slip (≤ 1.5 rad/s) is about a bar above the piston's
+// return level: within 0.5 s the coupling's torque is below 2 % of the brake torque at the
+// propshaft.
+TEST(Car, BrakingOpensTheCoupling) {
+  const Scenario s = LoadScenarioFile(SourcePath("scenarios/vehicle/braking_abs.yaml"));
+  const CarRun r = RunCar("braking_abs.yaml");
+  const double t_brake = 1.0;
+  const double front_Nm = s.driver.brake_torque_schedule.ValueAt(t_brake);
+  const double brake_at_propshaft_Nm =
+      2.0 * front_Nm * (1.0 + s.driver.rear_brake_ratio) / s.driveline.RearFinalDriveRatio();
+  EXPECT_LT(test::Interp(r.t, r.speed, 3.0), test::Interp(r.t, r.speed, t_brake) - 5.0);
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (r.t[i] > t_brake + 0.5) {
+      EXPECT_LT(std::abs(r.coupling_torque[i]), 0.02 * brake_at_propshaft_Nm) << r.t[i];
+    }
+  }
+}
+
+// Convergence as step_s halves: the launch's key metrics change by less than 1 % (issue 3).
+TEST(Car, LaunchMetricsConvergeAsTheStepHalves) {
+  const CarRun r1 = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=4"});
+  const CarRun r2 = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=4", "step_s=5e-4"});
+  const auto close = [](double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); };
+  EXPECT_TRUE(close(r1.metrics.speed_gain_1s_m_s, r2.metrics.speed_gain_1s_m_s))
+      << r1.metrics.speed_gain_1s_m_s << " vs " << r2.metrics.speed_gain_1s_m_s;
+  EXPECT_TRUE(close(r1.metrics.speed_gain_3s_m_s, r2.metrics.speed_gain_3s_m_s))
+      << r1.metrics.speed_gain_3s_m_s << " vs " << r2.metrics.speed_gain_3s_m_s;
+  EXPECT_TRUE(close(r1.metrics.rear_torque_share, r2.metrics.rear_torque_share))
+      << r1.metrics.rear_torque_share << " vs " << r2.metrics.rear_torque_share;
+  EXPECT_TRUE(close(r1.metrics.peak_front_slip_ratio, r2.metrics.peak_front_slip_ratio))
+      << r1.metrics.peak_front_slip_ratio << " vs " << r2.metrics.peak_front_slip_ratio;
+}
+
+// Same scenario, same build: bit-identical signals.
+TEST(Car, RunsAreDeterministic) {
+  const CarRun a = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=1.5"});
+  const CarRun b = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=1.5"});
+  EXPECT_EQ(a.speed, b.speed);
+  EXPECT_EQ(a.rear_torque, b.rear_torque);
+  EXPECT_EQ(a.pressure, b.pressure);
+}
+
+}  // namespace
+}  // namespace awdsim
