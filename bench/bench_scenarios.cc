@@ -80,6 +80,14 @@ const int kRegistered = [] {
       })->Unit(benchmark::kMillisecond);
     }
   }
+  // the car's procedures (kind vehicle), whole runs
+  for (const char* name : {"launch_gravel_2nd_30kmh", "launch_tarmac_2nd_30kmh",
+                           "launch_tarmac_3rd_50kmh", "circle_tight"}) {
+    const std::string file = std::string("scenarios/vehicle/") + name + ".yaml";
+    benchmark::RegisterBenchmark((std::string("BM_CarScenario/") + name).c_str(),
+                                 [file](benchmark::State& st) { BM_BenchScenario(st, file, true); })
+        ->Unit(benchmark::kMillisecond);
+  }
   return 0;
 }();
 

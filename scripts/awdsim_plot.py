@@ -66,7 +66,10 @@ def main(argv):
 
     t = c["time_s"]
     bar = lambda xs: [x / 1e5 for x in xs]
-    fig, (ax_s, ax_p) = plt.subplots(2, 1, sharex=True, figsize=(9, 6.5))
+    car = "vehicle_speed_m_s" in c
+    rows = 4 if car else 2
+    fig, axes = plt.subplots(rows, 1, sharex=True, figsize=(9, 3.2 * rows))
+    ax_s, ax_p = axes[0], axes[1]
     name = os.path.basename(os.path.normpath(run_dir))
     ax_s.set_title(f"{name}: stiffness wanted and actual (thesis app. B/C, upper plots)")
     ax_s.plot(t, c["stiffness_cmd_Pa_s_m3"], label="wanted (command)", color="tab:green")
@@ -80,15 +83,38 @@ def main(argv):
 
     ax_p.set_title("pressure actual, wanted and maximum (control authority)")
     ax_p.plot(t, bar(c["pressure_max_Pa"]), color="tab:red", label="maximum (valve shut)")
-    ax_p.plot(t, bar(c["pressure_setpoint_Pa"]), color="tab:green", label="wanted")
+    setpoint = [x for x in c["pressure_setpoint_Pa"] if x == x]  # NaN: no set-point (open loop)
+    if setpoint:
+        ax_p.plot(t, bar(c["pressure_setpoint_Pa"]), color="tab:green", label="wanted")
     ax_p.plot(t, bar(c["pressure_Pa"]), color="tab:blue", lw=0.8, label="actual")
     ax_p.plot(t, bar(c["pressure_measured_Pa"]), color="0.4", lw=0.6, label="measured (A/D)")
-    top = max(max(bar(c["pressure_setpoint_Pa"])), max(bar(c["pressure_Pa"]))) * 1.3
-    ax_p.set_ylim(0, top)
+    top = max(max(bar(setpoint or [0.0])), max(bar(c["pressure_Pa"]))) * 1.3
+    ax_p.set_ylim(0, max(top, 1.0))
     ax_p.set_ylabel("pressure [bar]")
-    ax_p.set_xlabel("time [s]")
     ax_p.legend(loc="best", fontsize=8)
     ax_p.grid(True, alpha=0.3)
+
+    if car:
+        ax_v, ax_t = axes[2], axes[3]
+        ax_v.set_title("vehicle and wheel speeds")
+        ax_v.plot(t, c["vehicle_speed_m_s"], color="k", label="vehicle [m/s]")
+        for corner, colour in (("fl", "tab:blue"), ("fr", "tab:cyan"), ("rl", "tab:red"),
+                               ("rr", "tab:orange")):
+            key = f"wheel_speed_{corner}_rad_s"
+            if key in c:
+                ax_v.plot(t, [w * 0.304 for w in c[key]], color=colour, lw=0.7,
+                          label=f"wheel {corner} × 0.304 m")
+        ax_v.set_ylabel("speed [m/s]")
+        ax_v.legend(loc="best", fontsize=8)
+        ax_v.grid(True, alpha=0.3)
+        ax_t.set_title("axle torques")
+        ax_t.plot(t, c["front_axle_torque_Nm"], color="tab:blue", label="front axle")
+        ax_t.plot(t, c["rear_axle_torque_Nm"], color="tab:red", label="rear axle")
+        ax_t.plot(t, c["engine_torque_Nm"], color="0.5", lw=0.8, label="engine")
+        ax_t.set_ylabel("torque [Nm]")
+        ax_t.legend(loc="best", fontsize=8)
+        ax_t.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
     fig.tight_layout()
     out = out or os.path.join(run_dir, "plot.png")
     fig.savefig(out, dpi=110)
