@@ -191,6 +191,25 @@ TEST(Cli, TyreGridWritesCsvAndRefusesBadSpecs) {
   EXPECT_NE(r.err.find("/nonexistent.tir"), std::string::npos) << r.err;
 }
 
+// A corrupt tyre file is bad input: exit code 2 naming the .tir file, its line and key, and
+// nothing written.
+TEST(Cli, CorruptTyreFileIsRefusedWithItsLine) {
+  const fs::path dir = TempDir("tir");
+  std::string tir = ReadFile(Src("tyres/data/TNO_car205_60R15.tir"));
+  const std::size_t at = tir.find("PDX1");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t eq = tir.find('=', at);
+  tir.replace(eq + 1, tir.find_first_of("$\n", eq) - eq - 1, " 1.04x22 ");
+  std::ofstream(dir / "broken.tir") << tir;
+  const Result r =
+      Awdsim("run " + Src("scenarios/vehicle/launch_tarmac_2nd_30kmh.yaml") + " --out " +
+             (dir / "out").string() + " --set tyres.file=" + (dir / "broken.tir").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("broken.tir:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("PDX1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A failing run (bad input, or the solver giving up) leaves earlier results untouched.
 TEST(Cli, FailedRunLosesNothingAlreadyWritten) {
   const fs::path dir = TempDir("keep");
