@@ -140,7 +140,13 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
     tin.alpha_rad = std::atan(y[kSlipAngle + i]);
     tin.vx_m_s = g.vx_m_s;
     tin.mu_road = g.mu_road;
-    const TyreForces f = tyre.Forces(tin);
+    // the wheel spin needs F_x only; the chassis and the log take all three forces
+    TyreForces f;
+    if (out) {
+      f = tyre.Forces(tin);
+    } else {
+      f.fx_N = tyre.LongitudinalForce_N(tin);
+    }
     if (ydot) {
       const double sigma_kappa_m =
           std::max(tyre.LongitudinalRelaxationLength_m(g.fz_N), kMinRelaxationLength_m);

@@ -72,7 +72,7 @@ class MagicFormulaTyre final : public TyreModel {
   TyreForces Forces(const TyreInput& in) const override;
   /// The F_x of Forces() alone (about a third of its cost): for the driveline's wheel-spin
   /// right-hand side, which needs F_x at every evaluation but F_y, M_z only for the chassis.
-  double LongitudinalForce_N(const TyreInput& in) const;
+  double LongitudinalForce_N(const TyreInput& in) const override;
   /// Pure-slip F_x0(κ), F_y0(α), M_z0(α) (each ignoring the other slip). No allocation.
   TyreForces PureSlipForces(const TyreInput& in) const;
 

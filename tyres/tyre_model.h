@@ -31,6 +31,9 @@ class TyreModel {
   virtual ~TyreModel() = default;
   /// Steady-state forces for the given slips. Must not allocate; thread-compatible (const).
   virtual TyreForces Forces(const TyreInput& in) const = 0;
+  /// F_x of Forces(in) alone, for integrators that need no F_y or M_z (the wheel spin); a
+  /// model may compute it more cheaply. Must equal Forces(in).fx_N.
+  virtual double LongitudinalForce_N(const TyreInput& in) const { return Forces(in).fx_N; }
   /// Effective rolling radius R_e [m] at load fz (κ uses it).
   virtual double EffectiveRollingRadius_m(double fz_N) const = 0;
   /// Relaxation lengths [m] at load fz: σ_κ (longitudinal) and σ_α (lateral).

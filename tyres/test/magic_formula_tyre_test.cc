@@ -343,3 +343,29 @@ TEST(MagicFormulaTyre, RollingResistanceOpposesRolling) {
 
 }  // namespace
 }  // namespace awdsim
+
+namespace awdsim {
+namespace {
+
+// The driveline integrates with LongitudinalForce_N: it must be the F_x of Forces() (combined
+// slip), to rounding (the same formulas, possibly evaluated in another order: 1e-12 relative).
+TEST(MagicFormulaTyreLongitudinal, MatchesTheCombinedForce) {
+  const MagicFormulaTyre tyre(
+      LoadTirFile(std::string(AWDSIM_SOURCE_DIR) + "/tyres/data/TNO_car205_60R15.tir"));
+  for (double fz : {1500.0, 4000.0, 7000.0})
+    for (double kappa : {-0.4, -0.05, 0.0, 0.02, 0.1, 0.6})
+      for (double alpha : {-0.2, 0.0, 0.03, 0.15})
+        for (double mu : {0.3, 1.0}) {
+          TyreInput in;
+          in.fz_N = fz;
+          in.kappa = kappa;
+          in.alpha_rad = alpha;
+          in.vx_m_s = 15.0;
+          in.mu_road = mu;
+          const double full = tyre.Forces(in).fx_N;
+          EXPECT_NEAR(tyre.LongitudinalForce_N(in), full, 1e-12 * std::abs(full) + 1e-12);
+        }
+}
+
+}  // namespace
+}  // namespace awdsim
