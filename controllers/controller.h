@@ -8,6 +8,7 @@
 ///
 /// The versioned C plugin ABI (issue 4) wraps this same shape: inputs in, valve command out.
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,14 @@ struct EcuInputs {
   double slip_speed_rad_s{0.0};        ///< differential speed as estimated by the ECU
   double oil_temperature_degC{40.0};   ///< oil temperature sensor
   double stepper_position_steps{0.0};  ///< stepper motor position (0 = needle fully open)
+  // the car's bus signals (thesis ch. 1.2, 3.1); on the bench they stay at rest
+  double vehicle_speed_m_s{0.0};              ///< vehicle speed
+  double engine_torque_Nm{0.0};               ///< engine torque
+  double accelerator{0.0};                    ///< accelerator position [0, 1]
+  std::array<double, 4> wheel_speed_rad_s{};  ///< FL, FR, RL, RR
+  bool brake_light{false};                    ///< brake pedal pressed
+  bool abs_active{false};                     ///< ABS is controlling a wheel
+  bool esp_active{false};                     ///< ESP is intervening
 };
 
 /// What the controller commands for the next period.

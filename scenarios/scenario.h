@@ -58,6 +58,8 @@ struct DriverParams {
   double rear_brake_ratio{0.43};
   Schedule steer_schedule;      ///< [time_s, steering-wheel angle, rad]
   double circle_radius_m{NAN};  ///< path follower: hold a circle of this radius (left > 0)
+  Schedule abs_schedule;        ///< ABS active flag over time as the bus reports it, [time_s, 0|1]
+  Schedule esp_schedule;        ///< ESP active flag over time as the bus reports it, [time_s, 0|1]
 };
 
 /// CVODE settings for the driveline/coupling state.

@@ -622,6 +622,18 @@ std::vector<FieldSpec> BuildFields() {
   e.push_back(Entry(AWDSIM_FIELD(driver.steer_schedule),
                     "steering-wheel angle over time, [[time_s, angle_rad], ...], left > 0")
                   .Unit("[s, rad]"));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driver.abs_schedule),
+            "ABS active flag over time (scenario events the ECU sees), [[time_s, 0|1], ...]")
+          .Unit("[s, -]")
+          .AtLeast(0)
+          .AtMost(1));
+  e.push_back(
+      Entry(AWDSIM_FIELD(driver.esp_schedule),
+            "ESP active flag over time (scenario events the ECU sees), [[time_s, 0|1], ...]")
+          .Unit("[s, -]")
+          .AtLeast(0)
+          .AtMost(1));
   e.push_back(Entry(AWDSIM_FIELD(driver.circle_radius_m),
                     "path follower: hold a circle of this radius (left turn > 0, right < 0)")
                   .NonZero()

@@ -36,6 +36,9 @@ enum Column : std::size_t {
   kColStiffness,
   kColPressureMax,
   kColSaturated,
+  kColBrakeLight,
+  kColAbs,
+  kColEsp,
   kColCount
 };
 
@@ -81,10 +84,10 @@ std::vector<std::string> CarSimulation::ChannelNames() {
   for (const char* c : kCorner) n.push_back(std::string("wheel_speed_") + c + "_rad_s");
   for (const char* c : kCorner) n.push_back(std::string("slip_ratio_") + c);
   for (const char* c : kCorner) n.push_back(std::string("wheel_load_") + c + "_N");
-  for (const char* name :
-       {"yaw_rate_rad_s", "position_x_m", "position_y_m", "steer_angle_rad", "pressure_Pa",
-        "pressure_measured_Pa", "pressure_setpoint_Pa", "stiffness_cmd_Pa_s_m3",
-        "stiffness_Pa_s_m3", "pressure_max_Pa", "valve_saturated"})
+  for (const char* name : {"yaw_rate_rad_s", "position_x_m", "position_y_m", "steer_angle_rad",
+                           "pressure_Pa", "pressure_measured_Pa", "pressure_setpoint_Pa",
+                           "stiffness_cmd_Pa_s_m3", "stiffness_Pa_s_m3", "pressure_max_Pa",
+                           "valve_saturated", "brake_light", "abs_active", "esp_active"})
     n.push_back(name);
   return n;
 }
@@ -206,6 +209,9 @@ void CarSimulation::Log(long k, const DrivelineOutputs& out) {
   row[kColStiffness] = inputs_.valve_stiffness_Pa_s_m3;
   row[kColPressureMax] = out.pressure_max_Pa;
   row[kColSaturated] = saturated_ ? 1.0 : 0.0;
+  row[kColBrakeLight] = inputs_.brake_torque_Nm[0] > 0.0 ? 1.0 : 0.0;
+  row[kColAbs] = abs_active_ ? 1.0 : 0.0;
+  row[kColEsp] = esp_active_ ? 1.0 : 0.0;
 }
 
 void CarSimulation::Run() {
@@ -233,6 +239,9 @@ void CarSimulation::Run() {
     scheduled_throttle_ = Throttle(t);
     inputs_.throttle = std::clamp(scheduled_throttle_ + SpeedHoldThrottle(), 0.0, 1.0);
     const double front_brake_Nm = brakes.empty() ? 0.0 : brakes.ValueAt(t);
+    const DriverParams& driver = scenario_.driver;
+    abs_active_ = !driver.abs_schedule.empty() && driver.abs_schedule.ValueAt(t) != 0.0;
+    esp_active_ = !driver.esp_schedule.empty() && driver.esp_schedule.ValueAt(t) != 0.0;
     const double rear_brake_Nm = scenario_.driver.rear_brake_ratio * front_brake_Nm;
     inputs_.brake_torque_Nm = {front_brake_Nm, front_brake_Nm, rear_brake_Nm, rear_brake_Nm};
     driveline_.SetInputs(inputs_);
@@ -250,6 +259,13 @@ void CarSimulation::Run() {
           dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
       in.oil_temperature_degC = cp.oil_temperature_degC;
       in.stepper_position_steps = valve_.stepper().PositionSteps();
+      in.vehicle_speed_m_s = chassis_.Speed_m_s();
+      in.engine_torque_Nm = out0.engine_torque_Nm;
+      in.accelerator = inputs_.throttle;
+      in.wheel_speed_rad_s = out0.wheel_speed_rad_s;
+      in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
+      in.abs_active = abs_active_;
+      in.esp_active = esp_active_;
       command_ = controller_->Step(in);
       valve_.Command(command_.stiffness_cmd_Pa_s_m3, cp.oil_temperature_degC,
                      command_.valve_powered);

@@ -80,6 +80,8 @@ class CarSimulation {
   double scheduled_throttle_{0.0};  // the driver's schedule (or cruise), before corrections
   ValveCommand command_;
   bool saturated_{false};
+  bool abs_active_{false};  // the scenario's ABS / ESP events as the bus reports them
+  bool esp_active_{false};
   DrivelineInputs inputs_;
 };
 

@@ -140,6 +140,20 @@ TEST(Car, BrakingOpensTheCoupling) {
   }
 }
 
+// Scenario events reach the ECU's bus signals: the brake light with the brake command, the ABS
+// flag from driver.abs_schedule, each from the macro step at which it is given.
+TEST(Car, BrakeLightAndAbsFlagFollowTheScenario) {
+  CarSimulation sim(LoadScenarioFile(SourcePath("scenarios/vehicle/braking_abs.yaml")));
+  sim.Run();
+  const SignalTable& tab = sim.signals();
+  const std::size_t brake = tab.Index("brake_light"), abs = tab.Index("abs_active");
+  for (std::size_t i = 0; i < tab.rows(); ++i) {
+    const double t = tab.At(i, tab.Index("time_s"));
+    EXPECT_EQ(tab.At(i, brake), t >= 1.0 ? 1.0 : 0.0) << t;
+    EXPECT_EQ(tab.At(i, abs), t >= 1.2 ? 1.0 : 0.0) << t;
+  }
+}
+
 // Convergence as step_s halves: the launch's key metrics change by less than 1 % (issue 3).
 TEST(Car, LaunchMetricsConvergeAsTheStepHalves) {
   const CarRun r1 = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=4"});

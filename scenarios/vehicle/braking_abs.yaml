@@ -13,6 +13,9 @@ driver:
   brake_torque_schedule:
     - [0, 0.0]
     - [1.0, 900.0]   # per front wheel; the rear gets driver.rear_brake_ratio of it
+  abs_schedule:       # ABS takes control of the wheels shortly after the brakes come on
+    - [0, 0]
+    - [1.2, 1]
 driveline:
   gear: 3
 road:
