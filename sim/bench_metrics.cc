@@ -50,6 +50,23 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim) {
   return m;
 }
 
+void WriteSolverJson(JsonWriter& w, const RunHealth& h) {
+  const auto integer = [&w](std::string_view key, long v) {
+    w.Key(key);
+    w.Integer(v);
+  };
+  w.Key("solver");
+  w.BeginObject();
+  integer("macro_steps", h.macro_steps);
+  integer("cvode_steps", h.cvode.steps);
+  integer("rhs_evaluations", h.cvode.rhs_evaluations);
+  integer("jacobian_evaluations", h.cvode.jacobian_evaluations);
+  integer("error_test_failures", h.cvode.error_test_failures);
+  integer("convergence_failures", h.cvode.nonlinear_convergence_failures);
+  integer("reinits", h.cvode.reinits);
+  w.EndObject();
+}
+
 std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) {
   const Scenario& s = sim.scenario();
   const RunHealth& h = sim.health();
@@ -102,16 +119,7 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
   integer("needle_travel_steps", m.needle_travel_steps);
   integer("valve_saturated_samples", h.valve_saturated_samples);
   w.EndObject();
-  w.Key("solver");
-  w.BeginObject();
-  integer("macro_steps", h.macro_steps);
-  integer("cvode_steps", h.cvode.steps);
-  integer("rhs_evaluations", h.cvode.rhs_evaluations);
-  integer("jacobian_evaluations", h.cvode.jacobian_evaluations);
-  integer("error_test_failures", h.cvode.error_test_failures);
-  integer("convergence_failures", h.cvode.nonlinear_convergence_failures);
-  integer("reinits", h.cvode.reinits);
-  w.EndObject();
+  WriteSolverJson(w, h);
   w.EndObject();
   return w.str();
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "metrics/step_response.h"
+#include "output/json_writer.h"
 #include "sim/bench_simulation.h"
 
 namespace awdsim {
@@ -27,6 +28,9 @@ struct BenchMetrics {
 };
 
 BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim);
+
+/// The "solver" object of metrics.json: the run's CVODE and macro-step counters.
+void WriteSolverJson(JsonWriter& w, const RunHealth& health);
 
 /// metrics.json text (deterministic: no wall-clock values).
 std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& metrics);

@@ -1,5 +1,7 @@
 #include "sim/car_metrics.h"
 
+#include "sim/bench_metrics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -138,16 +140,7 @@ std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m) {
   integer("needle_travel_steps", m.needle_travel_steps);
   integer("valve_saturated_samples", h.valve_saturated_samples);
   w.EndObject();
-  w.Key("solver");
-  w.BeginObject();
-  integer("macro_steps", h.macro_steps);
-  integer("cvode_steps", h.cvode.steps);
-  integer("rhs_evaluations", h.cvode.rhs_evaluations);
-  integer("jacobian_evaluations", h.cvode.jacobian_evaluations);
-  integer("error_test_failures", h.cvode.error_test_failures);
-  integer("convergence_failures", h.cvode.nonlinear_convergence_failures);
-  integer("reinits", h.cvode.reinits);
-  w.EndObject();
+  WriteSolverJson(w, h);
   w.EndObject();
   return w.str();
 }

@@ -1,33 +1,19 @@
 // The coupling's components allocate nothing after construction (CONVENTIONS: "the stepping
-// loop allocates nothing; a test can count that"). This file replaces the global operator
-// new for the whole test binary to count allocations.
+// loop allocates nothing; a test can count that"). common/test/allocation_counter.h counts
+// the allocations for the whole test binary.
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
+
+#include "common/test/allocation_counter.h"
 
 #include "coupling/clutch_pack.h"
 #include "coupling/differential_pump.h"
 #include "coupling/hydraulic_circuit.h"
 #include "coupling/pressure_sensor_chain.h"
 #include "coupling/valve_actuator.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* ptr = std::malloc(size == 0 ? 1 : size)) return ptr;
-  throw std::bad_alloc();
-}
-// out of line: inlined into a caller, GCC pairs the caller's `new` with this `free` and warns
-// (-Wmismatched-new-delete), though the pair is consistent
-[[gnu::noinline]] void operator delete(void* ptr) noexcept { std::free(ptr); }
-[[gnu::noinline]] void operator delete(void* ptr, std::size_t /*size*/) noexcept { std::free(ptr); }
 
 namespace awdsim {
 namespace {
@@ -41,7 +27,7 @@ TEST(CouplingComponents, SteppingAllocatesNothing) {
   PressureSensorChain sensor(p);
   sensor.Reset(p.initial_pressure_Pa);
 
-  const long before = g_allocations.load();
+  const long before = test::AllocationCount();
   // 1 s of a crude master loop at the stepper period: command, tick, integrate, measure
   const double h_s = p.stepper_step_period_s;
   double pressure_Pa = p.initial_pressure_Pa;
@@ -62,7 +48,7 @@ TEST(CouplingComponents, SteppingAllocatesNothing) {
                      clutch.TorqueDerivative_Nm_s_rad(pressure_Pa, omega_rad_s);
     if (i % 2 == 0) sensor.Sample(pressure_Pa);
   }
-  const long after = g_allocations.load();
+  const long after = test::AllocationCount();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(torque_sum_Nm + sensor.Measured_Pa()));
 }

@@ -1,29 +1,15 @@
 // The driveline's Rhs, Jacobian, Evaluate and SetInputs allocate nothing (CONVENTIONS: "the
-// stepping loop allocates nothing; a test can count that"). This file replaces the global
-// operator new for the whole test binary to count allocations.
+// stepping loop allocates nothing; a test can count that"). The count comes from
+// common/test/allocation_counter.h, which replaces operator new for this test binary.
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
 
+#include "common/test/allocation_counter.h"
+
 #include "driveline/driveline_model.h"
 #include "driveline/test/test_tyre.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* ptr = std::malloc(size == 0 ? 1 : size)) return ptr;
-  throw std::bad_alloc();
-}
-// out of line: inlined into a caller, GCC pairs the caller's `new` with this `free` and warns
-// (-Wmismatched-new-delete), though the pair is consistent
-[[gnu::noinline]] void operator delete(void* ptr) noexcept { std::free(ptr); }
-[[gnu::noinline]] void operator delete(void* ptr, std::size_t /*size*/) noexcept { std::free(ptr); }
 
 namespace awdsim {
 namespace {
@@ -46,7 +32,7 @@ TEST(DrivelineModel, RhsJacobianAndEvaluateAllocateNothing) {
     Eigen::VectorXd ydot = Eigen::VectorXd::Zero(model.Size());
     Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(model.Size(), model.Size());
     double sum = 0.0;
-    const long before = g_allocations.load();
+    const long before = test::AllocationCount();
     for (int i = 0; i < 10; ++i) {
       in.throttle = 0.1 * i;
       model.SetInputs(in);
@@ -54,7 +40,7 @@ TEST(DrivelineModel, RhsJacobianAndEvaluateAllocateNothing) {
       model.Jacobian(0.0, y, jac);
       sum += model.Evaluate(y).engine_torque_Nm + ydot[0] + jac(0, 0);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(test::AllocationCount() - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
   }
 }

@@ -1,37 +1,23 @@
 // Forces(), the radii, relaxation lengths and slip rates allocate nothing (CONVENTIONS: the
-// stepping loop allocates nothing; a test can count that). This file replaces the global
-// operator new for the whole test binary to count allocations.
+// stepping loop allocates nothing; a test can count that). The count comes from
+// common/test/allocation_counter.h, which replaces operator new for this test binary.
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
+
+#include "common/test/allocation_counter.h"
 
 #include "tyres/magic_formula_tyre.h"
 #include "tyres/test/tyre_test_util.h"
 #include "tyres/transient_slip.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* ptr = std::malloc(size == 0 ? 1 : size)) return ptr;
-  throw std::bad_alloc();
-}
-// out of line: inlined into a caller, GCC pairs the caller's `new` with this `free` and warns
-// (-Wmismatched-new-delete), though the pair is consistent
-[[gnu::noinline]] void operator delete(void* ptr) noexcept { std::free(ptr); }
-[[gnu::noinline]] void operator delete(void* ptr, std::size_t /*size*/) noexcept { std::free(ptr); }
 
 namespace awdsim {
 namespace {
 
 TEST(TyreNoAllocation, ForcesAndSlipRatesAllocateNothing) {
   const MagicFormulaTyre tyre(LoadTirFile(test::ShippedTirPath()));
-  const long before = g_allocations.load();
+  const long before = test::AllocationCount();
   double sum = 0.0;
   for (int i = 0; i < 1000; ++i) {
     TyreInput in;
@@ -49,7 +35,7 @@ TEST(TyreNoAllocation, ForcesAndSlipRatesAllocateNothing) {
     sum += f.fx_N + f.fy_N + f.mz_Nm + r.dkappa_dt + r.dalpha_dt + tyre.LoadedRadius_m(in.fz_N) +
            tyre.RollingResistanceMoment_Nm(in, f.fx_N) + tyre.LongitudinalForce_N(in);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
