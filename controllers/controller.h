@@ -50,7 +50,14 @@ class Controller {
   virtual ValveCommand Step(const EcuInputs& in) = 0;
 };
 
-/// The built-in controller named by params.type; params were validated by the loader.
+/// Refuses parameters the scenario registry cannot check by itself yet, with an InputError at
+/// the key: keys needed by several controller types (the set-point schedule for every closed
+/// loop, gain_s_m3 for p), the schedule boundaries (strictly increasing, δ ones within
+/// [stiffness_min, stiffness_max]) and a design with ζ·d <= 1/2 (K <= 0).
+void CheckControllerParams(const ControllerParams& params);
+
+/// The built-in controller named by params.type; params were validated by the loader, and are
+/// checked again by CheckControllerParams (throws InputError).
 std::unique_ptr<Controller> MakeController(const ControllerParams& params);
 
 }  // namespace awdsim

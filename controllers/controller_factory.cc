@@ -1,15 +1,90 @@
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
+#include "common/input_error.h"
 #include "controllers/controller.h"
 #include "controllers/open_loop_controller.h"
+#include "controllers/p_controller.h"
 #include "controllers/pi_controller.h"
+#include "controllers/pi_scheduled_controller.h"
+#include "controllers/three_point_controller.h"
 
 namespace awdsim {
+namespace {
+
+[[noreturn]] void Refuse(const std::string& key, const std::string& problem) {
+  InputLocation where;
+  where.key = key;
+  throw InputError(where, problem);
+}
+
+std::string Text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// n + 1 >= 2 boundaries, each > 0 and finite, strictly increasing
+void CheckBoundaries(const std::string& key, const std::vector<double>& b) {
+  if (b.size() < 2) Refuse(key, "needs at least 2 boundaries (one interval)");
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!(b[i] > 0.0) || !std::isfinite(b[i])) {
+      Refuse(key, "entry " + std::to_string(i + 1) + " = " + Text(b[i]) + " must be > 0");
+    }
+    if (i > 0 && !(b[i] > b[i - 1])) {
+      Refuse(key, "boundaries must be strictly increasing: entry " + std::to_string(i + 1) + " = " +
+                      Text(b[i]) + " <= entry " + std::to_string(i) + " = " + Text(b[i - 1]));
+    }
+  }
+}
+
+}  // namespace
+
+void CheckControllerParams(const ControllerParams& params) {
+  const std::string& type = params.type;
+  const bool closed_loop =
+      type == "pi" || type == "p" || type == "three_point" || type == "pi_scheduled";
+  if (closed_loop && params.pressure_setpoint_schedule.empty()) {
+    Refuse("controller.pressure_setpoint_schedule",
+           "required key is missing (needed because controller.type is '" + type + "')");
+  }
+  if (type == "p" && !(params.gain_s_m3 > 0.0)) {
+    Refuse("controller.gain_s_m3",
+           "required key is missing (needed because controller.type is "
+           "'p'); expected a number > 0");
+  }
+  if (type == "p" && !(params.p_bias_Pa_s_m3 > 0.0)) {
+    Refuse("controller.p_bias_Pa_s_m3",
+           "required key is missing (needed because controller.type is 'p')");
+  }
+  if (type != "pi_scheduled") return;
+  CheckBoundaries("controller.schedule_slip_speeds_rad_s", params.schedule_slip_speeds_rad_s);
+  const std::vector<double>& d = params.schedule_stiffnesses_Pa_s_m3;
+  CheckBoundaries("controller.schedule_stiffnesses_Pa_s_m3", d);
+  if (d.front() < params.stiffness_min_Pa_s_m3 || d.back() > params.stiffness_max_Pa_s_m3) {
+    Refuse("controller.schedule_stiffnesses_Pa_s_m3",
+           "boundaries " + Text(d.front()) + " .. " + Text(d.back()) +
+               " must lie within controller.stiffness_min_Pa_s_m3 = " +
+               Text(params.stiffness_min_Pa_s_m3) +
+               " .. controller.stiffness_max_Pa_s_m3 = " + Text(params.stiffness_max_Pa_s_m3));
+  }
+  if (!(2.0 * params.design_zeta * params.design_d > 1.0)) {
+    Refuse("controller.design_d",
+           "design_zeta * design_d = " + Text(params.design_zeta * params.design_d) +
+               " must be > 0.5 (else K = (2*zeta*d - 1)/(k*omega) <= 0)");
+  }
+}
 
 std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
+  CheckControllerParams(params);
   if (params.type == "open_loop") return std::make_unique<OpenLoopController>(params);
   if (params.type == "pi") return std::make_unique<PiController>(params);
+  if (params.type == "three_point") return std::make_unique<ThreePointController>(params);
+  if (params.type == "p") return std::make_unique<PController>(params);
+  if (params.type == "pi_scheduled") return std::make_unique<PiScheduledController>(params);
   // the loader admits only the types above: anything else is a programming error
   std::fprintf(stderr, "awdsim: internal error: unknown controller type '%s'\n",
                params.type.c_str());

@@ -4,13 +4,14 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/schedule.h"
 
 namespace awdsim {
 
 struct ControllerParams {
-  std::string type{"open_loop"};  ///< open_loop | pi
+  std::string type{"open_loop"};  ///< open_loop | pi | three_point | p | pi_scheduled
   double sample_time_s{0.01};     ///< h: controller period (thesis: 10 ms), > 0
   /// open loop: commanded stiffness over time, [time_s, stiffness_Pa_s_m3]
   Schedule stiffness_schedule;
@@ -23,6 +24,31 @@ struct ControllerParams {
   double stiffness_max_Pa_s_m3{8.0e12};  ///< software upper limit of the command, > min
   /// PI integrator's initial value (the first command at zero error); NaN: stiffness_min
   double initial_stiffness_Pa_s_m3{NAN};
+
+  // --- three_point: relay with dead zone on the pressure error (thesis ch. 8) ---
+  double three_point_dead_band_Pa{1.0e5};  ///< |e| <= this: hold the command, >= 0
+  /// stiffness change per second while |e| > dead band, > 0. The loop holds inside the band
+  /// (no limit cycle) if rate·k·ω·δ/c <= 2·dead band (pressure ramp times the lag δ/c)
+  double three_point_rate_Pa_s_m3_s{2.0e11};
+
+  // --- p: v = δ0 + K·e (K = gain_s_m3) ---
+  /// δ0: command at zero error, the operating point the P loop is built around, > 0
+  double p_bias_Pa_s_m3{NAN};
+
+  // --- pi_scheduled: design of the schedule (thesis ch. 5.2.2) ---
+  double design_zeta{0.7};  ///< ζ: closed-loop damping of the design, > 0, ζ·d > 1/2
+  double design_d{1.5};     ///< d: ω_cl = d·α, closed loop d times faster than the plant, > 0
+  /// the plant constants the ECU's designer assumed (not the coupling's physics parameters)
+  double design_pump_capacity_m3_rad{1.4e-6};  ///< k of the design, > 0
+  double design_elasticity_Pa_m3{9.3e12};      ///< c of the design, > 0
+  double design_feed_pressure_Pa{3.0e5};       ///< p_f of the design (operating points), >= 0
+  /// ω boundaries of the K intervals, strictly increasing, > 0; n + 1 entries for n intervals
+  std::vector<double> schedule_slip_speeds_rad_s{0.3, 0.55, 1.1, 1.6, 2.2, 3.0};
+  /// δ boundaries of the Ti intervals, strictly increasing, within [stiffness_min, max]
+  std::vector<double> schedule_stiffnesses_Pa_s_m3{2.0e11, 1.0e12, 2.0e12, 4.0e12, 8.0e12};
+  /// relative hysteresis of the schedule's interval switches: leave an interval only when the
+  /// scheduling variable passes its boundary by this fraction, [0, 0.5)
+  double schedule_hysteresis{0.25};
 };
 
 }  // namespace awdsim

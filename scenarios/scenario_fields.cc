@@ -640,7 +640,8 @@ std::vector<FieldSpec> BuildFields() {
                   .Unset("no path follower"));
 
   // --- controller ---
-  e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller").OneOf({"open_loop", "pi"}));
+  e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller")
+                  .OneOf({"open_loop", "pi", "three_point", "p", "pi_scheduled"}));
   e.push_back(Entry(AWDSIM_FIELD(controller.sample_time_s), "h: controller period (thesis: 10 ms)")
                   .Above(0)
                   .MultipleOfStep());
@@ -654,9 +655,10 @@ std::vector<FieldSpec> BuildFields() {
                   .Unit("[s, Pa]")
                   .AtLeast(0)
                   .RequiredWhen("controller.type", "pi"));
-  e.push_back(Entry(AWDSIM_FIELD(controller.gain_s_m3), "K: PI gain, stiffness per pressure error")
-                  .Above(0)
-                  .RequiredWhen("controller.type", "pi"));
+  e.push_back(
+      Entry(AWDSIM_FIELD(controller.gain_s_m3), "K: PI (and p) gain, stiffness per pressure error")
+          .Above(0)
+          .RequiredWhen("controller.type", "pi"));
   e.push_back(Entry(AWDSIM_FIELD(controller.integral_time_s), "Ti: PI integral time")
                   .Above(0)
                   .RequiredWhen("controller.type", "pi"));
@@ -674,6 +676,45 @@ std::vector<FieldSpec> BuildFields() {
                     "PI integrator's initial value (first command at zero error)")
                   .Above(0)
                   .Unset("controller.stiffness_min_Pa_s_m3"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.three_point_dead_band_Pa),
+                    "three_point: |pressure error| within which the command is held")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.three_point_rate_Pa_s_m3_s),
+                    "three_point: stiffness change per second outside the dead band")
+                  .Unit("Pa*s/m^3/s")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.p_bias_Pa_s_m3),
+                    "p: delta_0, the command at zero error (the P loop's operating point)")
+                  .Above(0)
+                  .RequiredWhen("controller.type", "p"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.design_zeta),
+                    "pi_scheduled: zeta, closed-loop damping of the design (zeta*d > 0.5)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.design_d),
+                    "pi_scheduled: d, closed loop d times faster than the plant (w_cl = d*alpha)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.design_pump_capacity_m3_rad),
+                    "pi_scheduled: k the ECU's design assumes (not the coupling's)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.design_elasticity_Pa_m3),
+                    "pi_scheduled: c the ECU's design assumes (not the coupling's)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.design_feed_pressure_Pa),
+                    "pi_scheduled: p_f the ECU's design assumes (design operating points)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.schedule_slip_speeds_rad_s),
+                    "pi_scheduled: boundaries of the K intervals over |omega|, increasing")
+                  .Above(0)
+                  .MinRows(2));
+  e.push_back(Entry(AWDSIM_FIELD(controller.schedule_hysteresis),
+                    "relative hysteresis of the schedule's interval switches")
+                  .AtLeast(0)
+                  .Below(0.5));
+  e.push_back(Entry(AWDSIM_FIELD(controller.schedule_stiffnesses_Pa_s_m3),
+                    "pi_scheduled: boundaries of the Ti intervals over delta, increasing, "
+                    "within [stiffness_min, stiffness_max]")
+                  .Above(0)
+                  .MinRows(2));
 
   // --- solver ---
   e.push_back(Entry(AWDSIM_FIELD(solver.relative_tolerance), "CVODE rtol").Above(0).AtMost(1e-2));

@@ -1,7 +1,7 @@
 # Tests that cross subsystems: whole bench scenarios against closed forms, convergence, and the
 # command line.
 awdsim_test(scenario_tests
-  SOURCES bench_closed_form_test.cc bench_pi_test.cc convergence_test.cc
+  SOURCES bench_closed_form_test.cc bench_controllers_test.cc bench_pi_test.cc convergence_test.cc
   DEPS awdsim_sim)
 
 awdsim_test(car_tests SOURCES car_test.cc DEPS awdsim_sim)

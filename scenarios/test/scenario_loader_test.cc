@@ -387,7 +387,8 @@ TEST(ScenarioLoaderErrors, StringRules) {
               "duplicate key (first given at line 5)");
   std::string pid = kMinimal;
   pid.replace(pid.find("open_loop"), 9, "pid");
-  ExpectError(pid, 6, 9, "controller.type", "expected one of open_loop | pi, got 'pid'");
+  ExpectError(pid, 6, 9, "controller.type",
+              "expected one of open_loop | pi | three_point | p | pi_scheduled, got 'pid'");
 }
 
 TEST(ScenarioLoaderErrors, DuplicateKeys) {
