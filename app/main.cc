@@ -33,12 +33,15 @@ constexpr const char* kDescription =
     "awdsim: co-simulation of an all-wheel-drive car whose rear axle is driven through a\n"
     "hydraulic limited-slip (Haldex) coupling, after the 1999 thesis 'Pressure Control of\n"
     "Haldex Limited Slip Coupling'. Scenario files (YAML, SI units in every key name) describe\n"
-    "a run: the coupling on its test bench (kind: bench) at a constant slip speed, its valve\n"
-    "driven open loop or by a PI pressure controller.\n";
+    "a run: the coupling on its test bench (kind: bench) at a constant slip speed, or the whole\n"
+    "car (kind: vehicle) in the thesis's launches and circle; the valve driven open loop or by\n"
+    "the thesis's three-point, P, PI or gain-scheduled PI pressure controllers.\n";
 
 constexpr const char* kFooter =
     "\nExamples:\n"
     "  awdsim run scenarios/bench/pi_10rpm.yaml\n"
+    "  awdsim run scenarios/vehicle/launch_gravel_2nd_30kmh.yaml --set "
+    "driveline.coupling_type=locked\n"
     "  awdsim run scenarios/bench/open_loop_05rpm.yaml --out /tmp/ol5 \\\n"
     "      --set coupling.ideal=true --set coupling.elasticity_Pa_m3=2e13\n"
     "  awdsim check scenarios/bench/pi_10rpm.yaml --set controller.gain_s_m3=5e5\n"
