@@ -43,6 +43,19 @@ class JsonWriter {
   void Number(double value);         ///< shortest round-trip; NaN/±inf as null
   void Integer(std::int64_t value);  ///< exact decimal integer (counters, indices)
   void Bool(bool value);
+  /// Key followed by a value: the common case of an object member.
+  void KeyNumber(std::string_view key, double value) {
+    Key(key);
+    Number(value);
+  }
+  void KeyInteger(std::string_view key, std::int64_t value) {
+    Key(key);
+    Integer(value);
+  }
+  void KeyString(std::string_view key, std::string_view value) {
+    Key(key);
+    String(value);
+  }
   void Null();
 
   /// True once one complete top-level value has been written.

@@ -51,19 +51,15 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim) {
 }
 
 void WriteSolverJson(JsonWriter& w, const RunHealth& h) {
-  const auto integer = [&w](std::string_view key, long v) {
-    w.Key(key);
-    w.Integer(v);
-  };
   w.Key("solver");
   w.BeginObject();
-  integer("macro_steps", h.macro_steps);
-  integer("cvode_steps", h.cvode.steps);
-  integer("rhs_evaluations", h.cvode.rhs_evaluations);
-  integer("jacobian_evaluations", h.cvode.jacobian_evaluations);
-  integer("error_test_failures", h.cvode.error_test_failures);
-  integer("convergence_failures", h.cvode.nonlinear_convergence_failures);
-  integer("reinits", h.cvode.reinits);
+  w.KeyInteger("macro_steps", h.macro_steps);
+  w.KeyInteger("cvode_steps", h.cvode.steps);
+  w.KeyInteger("rhs_evaluations", h.cvode.rhs_evaluations);
+  w.KeyInteger("jacobian_evaluations", h.cvode.jacobian_evaluations);
+  w.KeyInteger("error_test_failures", h.cvode.error_test_failures);
+  w.KeyInteger("convergence_failures", h.cvode.nonlinear_convergence_failures);
+  w.KeyInteger("reinits", h.cvode.reinits);
   w.EndObject();
 }
 
@@ -71,41 +67,30 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
   const Scenario& s = sim.scenario();
   const RunHealth& h = sim.health();
   JsonWriter w;
-  const auto number = [&w](std::string_view key, double v) {
-    w.Key(key);
-    w.Number(v);
-  };
-  const auto integer = [&w](std::string_view key, long v) {
-    w.Key(key);
-    w.Integer(v);
-  };
-  const auto text = [&w](std::string_view key, std::string_view v) {
-    w.Key(key);
-    w.String(v);
-  };
   w.BeginObject();
-  text("scenario", s.name);
-  text("kind", s.kind);
-  text("controller", s.controller.type);
-  text("definitions",
-       "README.md#metrics: stepinfo-style step metrics on pressure_Pa, interpolated at crossings");
+  w.KeyString("scenario", s.name);
+  w.KeyString("kind", s.kind);
+  w.KeyString("controller", s.controller.type);
+  w.KeyString(
+      "definitions",
+      "README.md#metrics: stepinfo-style step metrics on pressure_Pa, interpolated at crossings");
   w.Key("steps");
   w.BeginArray();
   for (const BenchStepMetrics& st : m.steps) {
     const StepResponse& r = st.response;
     w.BeginObject();
-    integer("index", st.index);
-    number("time_s", r.t_step_s);
-    number("pressure_initial_Pa", r.y_init);
-    number("pressure_target_Pa", r.target);
-    number("pressure_final_Pa", r.y_final);
-    number("rise_time_s", r.rise_time_s);
-    number("settling_time_s", r.settling_time_s);
-    number("overshoot_pct", r.overshoot_pct);
-    number("undershoot_pct", r.undershoot_pct);
-    number("peak_Pa", r.peak);
-    number("peak_time_s", r.peak_time_s);
-    number("steady_state_error_Pa", r.steady_state_error);
+    w.KeyInteger("index", st.index);
+    w.KeyNumber("time_s", r.t_step_s);
+    w.KeyNumber("pressure_initial_Pa", r.y_init);
+    w.KeyNumber("pressure_target_Pa", r.target);
+    w.KeyNumber("pressure_final_Pa", r.y_final);
+    w.KeyNumber("rise_time_s", r.rise_time_s);
+    w.KeyNumber("settling_time_s", r.settling_time_s);
+    w.KeyNumber("overshoot_pct", r.overshoot_pct);
+    w.KeyNumber("undershoot_pct", r.undershoot_pct);
+    w.KeyNumber("peak_Pa", r.peak);
+    w.KeyNumber("peak_time_s", r.peak_time_s);
+    w.KeyNumber("steady_state_error_Pa", r.steady_state_error);
     w.Key("stiffness_saturated");
     w.Bool(st.stiffness_saturated);
     w.EndObject();
@@ -113,11 +98,11 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
   w.EndArray();
   w.Key("summary");
   w.BeginObject();
-  number("pressure_final_Pa", m.pressure_final_Pa);
-  number("pressure_max_final_Pa", m.pressure_max_final_Pa);
-  number("clutch_torque_final_Nm", m.clutch_torque_final_Nm);
-  integer("needle_travel_steps", m.needle_travel_steps);
-  integer("valve_saturated_samples", h.valve_saturated_samples);
+  w.KeyNumber("pressure_final_Pa", m.pressure_final_Pa);
+  w.KeyNumber("pressure_max_final_Pa", m.pressure_max_final_Pa);
+  w.KeyNumber("clutch_torque_final_Nm", m.clutch_torque_final_Nm);
+  w.KeyInteger("needle_travel_steps", m.needle_travel_steps);
+  w.KeyInteger("valve_saturated_samples", h.valve_saturated_samples);
   w.EndObject();
   WriteSolverJson(w, h);
   w.EndObject();
