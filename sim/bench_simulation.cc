@@ -31,8 +31,6 @@ enum Column : std::size_t {
   kColCount
 };
 
-long Ratio(double period_s, double step_s) { return std::lround(period_s / step_s); }
-
 }  // namespace
 
 /// The right-hand side seen by CVODE: inputs (ω, δ) are held over the macro step.
@@ -95,18 +93,12 @@ BenchSimulation::BenchSimulation(const Scenario& scenario)
     : scenario_(scenario),
       pump_(scenario.coupling),
       circuit_(scenario.coupling),
-      valve_(scenario.coupling),
       clutch_(scenario.coupling),
-      sensor_(scenario.coupling),
-      controller_(MakeController(scenario.controller)),
+      ecu_(scenario),
       plant_(std::make_unique<Plant>(pump_, circuit_, scenario.coupling.elasticity_Pa_m3)),
       signals_(ChannelNames(),
                static_cast<std::size_t>(std::lround(scenario.duration_s / scenario.step_s)) + 1) {
-  const double h = scenario.step_s;
   steps_total_ = static_cast<long>(signals_.rows()) - 1;
-  adc_every_ = Ratio(scenario.coupling.adc_period_s, h);
-  controller_every_ = Ratio(scenario.controller.sample_time_s, h);
-  stepper_every_ = Ratio(scenario.coupling.stepper_step_period_s, h);
 
   const double p0 = scenario.coupling.initial_pressure_Pa;
   Eigen::VectorXd y0(kStates);
@@ -121,36 +113,17 @@ BenchSimulation::BenchSimulation(const Scenario& scenario)
   options.initial_step_s = scenario.solver.initial_step_s;
   options.max_order = scenario.solver.max_order;
   solver_ = std::make_unique<CvodeSolver>(plant_.get(), 0.0, y0, options);
-  valve_.Reset();
-  sensor_.Reset(p0);
-  controller_->Reset();
+  ecu_.Reset(p0);
 }
 
 BenchSimulation::~BenchSimulation() = default;
 
 void BenchSimulation::Sample(long k) {
-  const double t = static_cast<double>(k) * scenario_.step_s;
-  const double p = solver_->state()[kPressure];
-  const double oil_degC = scenario_.coupling.oil_temperature_degC;
-  // 1. the A/D samples the pressure sensor (sample and hold until its next period)
-  if (k % adc_every_ == 0) sensor_.Sample(p);
-  // 2. the controller samples what the ECU sees and commands the valve (zero-order hold)
-  if (k % controller_every_ == 0) {
-    EcuInputs in;
-    in.time_s = t;
-    in.pressure_measured_Pa = sensor_.Measured_Pa();
-    in.slip_speed_rad_s = scenario_.bench.SlipSpeedAt(t);
-    in.oil_temperature_degC = oil_degC;
-    in.stepper_position_steps = valve_.stepper().PositionSteps();
-    command_ = controller_->Step(in);
-    valve_.Command(command_.stiffness_cmd_Pa_s_m3, oil_degC, command_.valve_powered);
-    // saturated: the controller's limit or the table's clipped what was wanted
-    saturated_ = command_.output_limited ||
-                 valve_.LimitedCommand_Pa_s_m3() != command_.stiffness_cmd_Pa_s_m3;
-    if (saturated_) ++health_.valve_saturated_samples;
-  }
-  // 3. the stepper moves the needle toward the table's target
-  if (k % stepper_every_ == 0) valve_.Tick();
+  // 1.–2. the A/D, the controller (on what the bench's ECU sees: the slip speed CANalyzer sets,
+  // thesis 6.3.1) and the stepper
+  EcuInputs bus;
+  bus.slip_speed_rad_s = scenario_.bench.SlipSpeedAt(static_cast<double>(k) * scenario_.step_s);
+  ecu_.Step(k, solver_->state()[kPressure], bus);
 }
 
 void BenchSimulation::Log(long k) {
@@ -160,21 +133,22 @@ void BenchSimulation::Log(long k) {
   std::span<double> row = signals_.Row(static_cast<std::size_t>(k));
   row[kColTime] = static_cast<double>(k) * scenario_.step_s;
   row[kColPressure] = y[kPressure];
-  row[kColPressureMeasured] = sensor_.Measured_Pa();
+  const ValveCommand& command = ecu_.command();
+  row[kColPressureMeasured] = ecu_.measured_Pa();
   // open loop has no set-point: log the level the commanded stiffness should give, p_f + k·ω·δ
   row[kColSetpoint] =
-      std::isnan(command_.pressure_setpoint_Pa)
+      std::isnan(command.pressure_setpoint_Pa)
           ? HydraulicCircuit::EquilibriumPressure_Pa(c.feed_pressure_Pa, c.pump_capacity_m3_rad,
-                                                     omega, command_.stiffness_cmd_Pa_s_m3)
-          : command_.pressure_setpoint_Pa;
-  row[kColStiffnessCmd] = command_.stiffness_cmd_Pa_s_m3;
-  row[kColStiffnessLimited] = valve_.LimitedCommand_Pa_s_m3();
+                                                     omega, command.stiffness_cmd_Pa_s_m3)
+          : command.pressure_setpoint_Pa;
+  row[kColStiffnessCmd] = command.stiffness_cmd_Pa_s_m3;
+  row[kColStiffnessLimited] = ecu_.valve().LimitedCommand_Pa_s_m3();
   row[kColStiffness] = plant_->stiffness_Pa_s_m3;
-  row[kColNeedle] = valve_.stepper().PositionSteps();
+  row[kColNeedle] = ecu_.valve().stepper().PositionSteps();
   row[kColSlip] = omega;
   row[kColTorque] = clutch_.Torque_Nm(y[kPressure], omega);
   row[kColPressureMax] = y[kPressureMax];
-  row[kColSaturated] = saturated_ ? 1.0 : 0.0;
+  row[kColSaturated] = ecu_.saturated() ? 1.0 : 0.0;
 }
 
 void BenchSimulation::Run() {
@@ -184,7 +158,7 @@ void BenchSimulation::Run() {
     Sample(k);
     // 4. inputs for the next interval; a jump in them restarts CVODE's history
     const double omega = scenario_.bench.SlipSpeedAt(t);
-    const double delta = valve_.Stiffness_Pa_s_m3(scenario_.coupling.oil_temperature_degC);
+    const double delta = ecu_.ValveStiffness_Pa_s_m3();
     if (k > 0 && (omega != plant_->slip_speed_rad_s || delta != plant_->stiffness_Pa_s_m3))
       solver_->Reinit(t);
     plant_->slip_speed_rad_s = omega;
@@ -200,7 +174,8 @@ void BenchSimulation::Run() {
     ++health_.macro_steps;
   }
   health_.cvode = solver_->Stats();
-  health_.needle_travel_steps = valve_.stepper().StepsTravelled();
+  health_.needle_travel_steps = ecu_.valve().stepper().StepsTravelled();
+  health_.valve_saturated_samples = ecu_.saturated_samples();
 }
 
 }  // namespace awdsim

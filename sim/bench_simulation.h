@@ -20,10 +20,9 @@
 #include "coupling/clutch_pack.h"
 #include "coupling/differential_pump.h"
 #include "coupling/hydraulic_circuit.h"
-#include "coupling/pressure_sensor_chain.h"
-#include "coupling/valve_actuator.h"
 #include "numerics/cvode_solver.h"
 #include "scenarios/scenario.h"
+#include "sim/coupling_ecu.h"
 #include "sim/signal_table.h"
 
 namespace awdsim {
@@ -61,19 +60,14 @@ class BenchSimulation {
   Scenario scenario_;
   DifferentialPump pump_;
   HydraulicCircuit circuit_;
-  ValveActuator valve_;
   ClutchPack clutch_;
-  PressureSensorChain sensor_;
-  std::unique_ptr<Controller> controller_;
+  CouplingEcu ecu_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<CvodeSolver> solver_;
   SignalTable signals_;
   RunHealth health_;
 
   long steps_total_{0};
-  long adc_every_{1}, controller_every_{1}, stepper_every_{1};
-  ValveCommand command_;
-  bool saturated_{false};  // the last command was clipped by a controller or table limit
 };
 
 }  // namespace awdsim

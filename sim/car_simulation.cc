@@ -44,8 +44,6 @@ enum Column : std::size_t {
 
 constexpr const char* kCorner[4] = {"fl", "fr", "rl", "rr"};
 
-long Ratio(double period_s, double step_s) { return std::lround(period_s / step_s); }
-
 // the tyre of one axle: the scenario's .tir file, rear radius scaled for worn/odd tyres,
 // slip stiffness scaled for loose surfaces
 MagicFormulaTyre MakeTyre(const Scenario& s, bool rear) {
@@ -99,26 +97,17 @@ CarSimulation::CarSimulation(const Scenario& scenario)
       road_(MakeRoad(scenario)),
       chassis_(scenario.vehicle, scenario.step_s),
       driveline_(scenario.driveline, scenario.coupling, front_tyre_, rear_tyre_),
-      valve_(scenario.coupling),
-      sensor_(scenario.coupling),
-      controller_(MakeController(scenario.controller)),
+      ecu_(scenario),
       signals_(ChannelNames(),
                static_cast<std::size_t>(std::lround(scenario.duration_s / scenario.step_s)) + 1) {
-  const double h = scenario.step_s;
   steps_total_ = static_cast<long>(signals_.rows()) - 1;
-  adc_every_ = Ratio(scenario.coupling.adc_period_s, h);
-  controller_every_ = Ratio(scenario.controller.sample_time_s, h);
-  stepper_every_ = Ratio(scenario.coupling.stepper_step_period_s, h);
 
   // the car rolls straight at the start speed in steady state: no start-up transient
   const double v0 = scenario.driver.initial_speed_m_s;
   chassis_.SetInitialState(0.0, 0.0, 0.0, v0);
   chassis_.SetSteeringWheelAngle(SteeringWheelAngle(0.0));
-  valve_.Reset();
-  controller_->Reset();
   SetGround(inputs_);
-  inputs_.valve_stiffness_Pa_s_m3 =
-      valve_.Stiffness_Pa_s_m3(scenario.coupling.oil_temperature_degC);
+  inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();  // needle open
   const DrivelineSteadyState steady =
       driveline_.SolveSteadyState(inputs_, ResistanceForce_N(scenario.vehicle, v0));
   cruise_throttle_ = steady.throttle;
@@ -134,7 +123,7 @@ CarSimulation::CarSimulation(const Scenario& scenario)
   options.stop_at_outputs = true;
   options.max_order = scenario.solver.max_order;
   solver_ = std::make_unique<CvodeSolver>(&driveline_, 0.0, steady.state, options);
-  sensor_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
+  ecu_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
 }
 
 CarSimulation::~CarSimulation() = default;
@@ -167,8 +156,9 @@ double CarSimulation::SpeedHoldThrottle() const {
   return kSpeedGain_s_m * (scenario_.driver.initial_speed_m_s - chassis_.Speed_m_s());
 }
 
-void CarSimulation::SetGround(DrivelineInputs& in) const {
-  const auto wheels = chassis_.Wheels();
+void CarSimulation::SetGround(DrivelineInputs& in) {
+  wheels_ = chassis_.Wheels();
+  const auto& wheels = wheels_;
   for (int i = 0; i < 4; ++i) {
     const auto& w = wheels[static_cast<std::size_t>(i)];
     const MagicFormulaTyre& tyre = i < 2 ? front_tyre_ : rear_tyre_;
@@ -201,14 +191,14 @@ void CarSimulation::Log(long k, const DrivelineOutputs& out) {
   row[kColYawRate] = chassis_.YawRate_rad_s();
   row[kColX] = chassis_.X_m();
   row[kColY] = chassis_.Y_m();
-  row[kColSteer] = chassis_.Wheels()[0].steer_rad;
+  row[kColSteer] = wheels_[0].steer_rad;
   row[kColPressure] = out.pressure_Pa;
-  row[kColPressureMeasured] = sensor_.Measured_Pa();
-  row[kColSetpoint] = command_.pressure_setpoint_Pa;
-  row[kColStiffnessCmd] = command_.stiffness_cmd_Pa_s_m3;
+  row[kColPressureMeasured] = ecu_.measured_Pa();
+  row[kColSetpoint] = ecu_.command().pressure_setpoint_Pa;
+  row[kColStiffnessCmd] = ecu_.command().stiffness_cmd_Pa_s_m3;
   row[kColStiffness] = inputs_.valve_stiffness_Pa_s_m3;
   row[kColPressureMax] = out.pressure_max_Pa;
-  row[kColSaturated] = saturated_ ? 1.0 : 0.0;
+  row[kColSaturated] = ecu_.saturated() ? 1.0 : 0.0;
   row[kColBrakeLight] = inputs_.brake_torque_Nm[0] > 0.0 ? 1.0 : 0.0;
   row[kColAbs] = abs_active_ ? 1.0 : 0.0;
   row[kColEsp] = esp_active_ ? 1.0 : 0.0;
@@ -216,7 +206,6 @@ void CarSimulation::Log(long k, const DrivelineOutputs& out) {
 
 void CarSimulation::Run() {
   const double h = scenario_.step_s;
-  const CouplingParams& cp = scenario_.coupling;
   const DrivelineParams& dp = scenario_.driveline;
   const Schedule& brakes = scenario_.driver.brake_torque_schedule;
   for (long k = 0; k <= steps_total_; ++k) {
@@ -247,35 +236,21 @@ void CarSimulation::Run() {
     driveline_.SetInputs(inputs_);
     const DrivelineOutputs out0 = driveline_.Evaluate(solver_->state());
 
-    // 1. the A/D samples the pressure; the controller samples what the ECU sees
-    if (k % adc_every_ == 0) sensor_.Sample(out0.pressure_Pa);
-    if (k % controller_every_ == 0) {
-      EcuInputs in;
-      in.time_s = t;
-      in.pressure_measured_Pa = sensor_.Measured_Pa();
-      // the ECU's differential speed from the wheel speeds (propshaft twist neglected)
-      in.slip_speed_rad_s =
-          dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
-          dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
-      in.oil_temperature_degC = cp.oil_temperature_degC;
-      in.stepper_position_steps = valve_.stepper().PositionSteps();
-      in.vehicle_speed_m_s = chassis_.Speed_m_s();
-      in.engine_torque_Nm = out0.engine_torque_Nm;
-      in.accelerator = inputs_.throttle;
-      in.wheel_speed_rad_s = out0.wheel_speed_rad_s;
-      in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
-      in.abs_active = abs_active_;
-      in.esp_active = esp_active_;
-      command_ = controller_->Step(in);
-      valve_.Command(command_.stiffness_cmd_Pa_s_m3, cp.oil_temperature_degC,
-                     command_.valve_powered);
-      saturated_ = command_.output_limited ||
-                   valve_.LimitedCommand_Pa_s_m3() != command_.stiffness_cmd_Pa_s_m3;
-      if (saturated_) ++health_.valve_saturated_samples;
-    }
-    // 2. the stepper moves the needle
-    if (k % stepper_every_ == 0) valve_.Tick();
-    inputs_.valve_stiffness_Pa_s_m3 = valve_.Stiffness_Pa_s_m3(cp.oil_temperature_degC);
+    // 1.–2. the ECU: the A/D, the controller on the bus signals, the stepper
+    EcuInputs bus;
+    // the ECU's differential speed from the wheel speeds (propshaft twist neglected)
+    bus.slip_speed_rad_s =
+        dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
+        dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
+    bus.vehicle_speed_m_s = chassis_.Speed_m_s();
+    bus.engine_torque_Nm = out0.engine_torque_Nm;
+    bus.accelerator = inputs_.throttle;
+    bus.wheel_speed_rad_s = out0.wheel_speed_rad_s;
+    bus.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
+    bus.abs_active = abs_active_;
+    bus.esp_active = esp_active_;
+    ecu_.Step(k, out0.pressure_Pa, bus);
+    inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();
     driveline_.SetInputs(inputs_);
     // a discrete jump (a throttle or brake breakpoint, a needle step) restarts CVODE; the
     // chassis-held ground data and the path follower's corrections change a little every step
@@ -306,7 +281,8 @@ void CarSimulation::Run() {
     ++health_.macro_steps;
   }
   health_.cvode = solver_->Stats();
-  health_.needle_travel_steps = valve_.stepper().StepsTravelled();
+  health_.needle_travel_steps = ecu_.valve().stepper().StepsTravelled();
+  health_.valve_saturated_samples = ecu_.saturated_samples();
 }
 
 }  // namespace awdsim

@@ -22,12 +22,11 @@
 #include <optional>
 
 #include "controllers/controller.h"
-#include "coupling/pressure_sensor_chain.h"
-#include "coupling/valve_actuator.h"
 #include "driveline/driveline_model.h"
 #include "numerics/cvode_solver.h"
 #include "scenarios/scenario.h"
 #include "sim/bench_simulation.h"
+#include "sim/coupling_ecu.h"
 #include "sim/signal_table.h"
 #include "tyres/magic_formula_tyre.h"
 #include "vehicle/chassis.h"
@@ -58,7 +57,7 @@ class CarSimulation {
   double Throttle(double t_s) const;
   double SteeringWheelAngle(double t_s) const;
   double SpeedHoldThrottle() const;
-  void SetGround(DrivelineInputs& in) const;
+  void SetGround(DrivelineInputs& in);
   void Log(long k, const DrivelineOutputs& out);
 
   Scenario scenario_;
@@ -67,22 +66,18 @@ class CarSimulation {
   Road road_;
   Chassis chassis_;
   DrivelineModel driveline_;
-  ValveActuator valve_;
-  PressureSensorChain sensor_;
-  std::unique_ptr<Controller> controller_;
+  CouplingEcu ecu_;
   std::unique_ptr<CvodeSolver> solver_;
   SignalTable signals_;
   RunHealth health_;
 
   long steps_total_{0};
-  long adc_every_{1}, controller_every_{1}, stepper_every_{1};
   double cruise_throttle_{0.0};
   double scheduled_throttle_{0.0};  // the driver's schedule (or cruise), before corrections
-  ValveCommand command_;
-  bool saturated_{false};
-  bool abs_active_{false};  // the scenario's ABS / ESP events as the bus reports them
+  bool abs_active_{false};          // the scenario's ABS / ESP events as the bus reports them
   bool esp_active_{false};
   DrivelineInputs inputs_;
+  std::array<Chassis::WheelGround, 4> wheels_{};  // the chassis's wheels at this step's start
 };
 
 }  // namespace awdsim
