@@ -58,7 +58,10 @@ TEST(Car, CircleFrontRearSpeedRatioIsKinematic) {
   const double rear = 0.5 * (ground_speed(2) + ground_speed(3));
   const double rear_radius = rear / r.yaw_rate[i];
   const double kinematic = std::sqrt(1.0 + std::pow(v.wheelbase_m / rear_radius, 2));
-  // the tyres' small longitudinal slips (front driving, ~1e−3) sit well inside the 1 %
+  // tighter than the 1 % of the ratio: the wheels' ground speeds ω·R_e differ from the
+  // axles' path speeds only by the tyres' longitudinal slip (front driving against the circle's
+  // drag, measured ~1e−3; rear free rolling ~0), so 2e−3 bounds it, plus 1 % of the
+  // kinematic effect (L/R)²/2 itself
   EXPECT_NEAR(front / rear, kinematic, 0.01 * (kinematic - 1.0) + 2e-3);
   EXPECT_NEAR(rear_radius, 10.0, 0.5);  // the path follower holds the circle
 }
@@ -77,9 +80,10 @@ TEST(Car, OpenCouplingDrivesTheFrontOnly) {
   EXPECT_LT(rear_peak, 0.01 * front_peak);
 }
 
-// A locked coupling splits the drive by the axles' grip: at full throttle on tarmac the rear
-// share approaches the static rear load share plus the load transfer, more than the Haldex
-// coupling gives with the valve open before the launch.
+// A locked coupling splits the drive by the axles' grip, not by a torque setting: at full
+// throttle on tarmac the rear share lies between the static rear load share (41 %) less 5 %
+// for the tyres' unequal slip stiffness at unequal loads, and 60 % (the static share plus a
+// generous bound on the load transfer m·a·h/L of ≈ 6 % at 2.5 m/s²).
 TEST(Car, LockedCouplingSharesTorqueLikeOneShaft) {
   const CarRun locked =
       RunCar("launch_tarmac_2nd_30kmh.yaml", {"driveline.coupling_type=locked", "duration_s=3"});
