@@ -1,8 +1,12 @@
 awdsim_library(awdsim_sim
-  SOURCES coupling_ecu.cc bench_simulation.cc bench_metrics.cc car_simulation.cc car_metrics.cc run_scenario.cc
+  SOURCES coupling_ecu.cc bench_simulation.cc bench_metrics.cc car_simulation.cc car_metrics.cc metric_list.cc run_scenario.cc
   DEPS awdsim_scenarios awdsim_coupling awdsim_controllers awdsim_numerics awdsim_metrics
        awdsim_output
        awdsim_driveline awdsim_tyres awdsim_vehicle)
 # the tyre file a car scenario uses unless it names one (tyres.file)
 target_compile_definitions(awdsim_sim PRIVATE
   AWDSIM_DEFAULT_TYRE_FILE="${PROJECT_SOURCE_DIR}/tyres/data/TNO_car205_60R15.tir")
+
+if(AWDSIM_BUILD_TESTS)
+  awdsim_test(sim_unit_tests SOURCES test/metric_list_test.cc DEPS awdsim_sim)
+endif()

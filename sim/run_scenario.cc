@@ -67,6 +67,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
     car.Run();
     RunReport report;
     report.car_metrics = ComputeCarMetrics(car);
+    report.metric_list = CarMetricList(report.car_metrics);
     report.health = car.health();
     if (files) {
       files->timeseries_csv = TimeseriesCsv(car.signals(), scenario.output.decimation);
@@ -82,6 +83,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
   sim.Run();
   RunReport report;
   report.metrics = ComputeBenchMetrics(sim);
+  report.metric_list = BenchMetricList(report.metrics);
   report.health = sim.health();
   if (files) {
     files->timeseries_csv = TimeseriesCsv(sim.signals(), scenario.output.decimation);

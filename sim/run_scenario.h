@@ -9,6 +9,7 @@
 #include "scenarios/scenario.h"
 #include "sim/bench_metrics.h"
 #include "sim/car_metrics.h"
+#include "sim/metric_list.h"
 
 namespace awdsim {
 
@@ -21,6 +22,7 @@ struct RunFiles {
 struct RunReport {
   BenchMetrics metrics;    ///< kind bench
   CarMetrics car_metrics;  ///< kind vehicle
+  MetricList metric_list;  ///< the metrics above, flat (sweeps, regression, compare)
   RunHealth health;
   double wall_time_s{0.0};  ///< simulation + output formatting, not the disk writes
   std::string summary;      ///< the short human-readable summary the CLI prints
