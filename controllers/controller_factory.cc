@@ -85,6 +85,9 @@ std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
   if (params.type == "three_point") return std::make_unique<ThreePointController>(params);
   if (params.type == "p") return std::make_unique<PController>(params);
   if (params.type == "pi_scheduled") return std::make_unique<PiScheduledController>(params);
+  if (params.type == "plugin" || params.type == "fmu") {
+    Refuse("controller.type", "'" + params.type + "' controllers are not available in this build");
+  }
   // the loader admits only the types above: anything else is a programming error
   std::fprintf(stderr, "awdsim: internal error: unknown controller type '%s'\n",
                params.type.c_str());

@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "common/named_values.h"
 #include "common/schedule.h"
 
 namespace awdsim {
 
 struct ControllerParams {
-  std::string type{"open_loop"};  ///< open_loop | pi | three_point | p | pi_scheduled
-  double sample_time_s{0.01};     ///< h: controller period (thesis: 10 ms), > 0
+  /// open_loop | pi | three_point | p | pi_scheduled | plugin | fmu
+  std::string type{"open_loop"};
+  double sample_time_s{0.01};  ///< h: controller period (thesis: 10 ms), > 0
   /// open loop: commanded stiffness over time, [time_s, stiffness_Pa_s_m3]
   Schedule stiffness_schedule;
   /// closed loop: pressure set-point over time, [time_s, pressure_Pa]
@@ -49,6 +51,18 @@ struct ControllerParams {
   /// relative hysteresis of the schedule's interval switches: leave an interval only when the
   /// scheduling variable passes its boundary by this fraction, [0, 0.5)
   double schedule_hysteresis{0.25};
+
+  // --- plugin and fmu: controllers from outside (docs/PLUGINS.md, docs/FMU.md) ---
+  std::string library;   ///< plugin: shared library (.so) with the C ABI; absolute path
+  std::string fmu;       ///< fmu: FMI 2.0 co-simulation FMU (.fmu); absolute path
+  NumberMap parameters;  ///< plugin, fmu: the controller's own parameters, by name, file order
+  /// fmu: FMU variable name -> ECU signal name (controllers/ecu_signals.h); variables named
+  /// like an ECU signal connect without an entry
+  NameMap fmu_map;
+  /// what a controller fault during a run does (NaN or infinite output, an error status, an
+  /// exception): "stop" ends the run with exit 1; "continue" holds the valve in its safe state
+  /// (needle open, unpowered) to the end. Either way the fault is logged as an event.
+  std::string on_fault{"stop"};
 };
 
 }  // namespace awdsim

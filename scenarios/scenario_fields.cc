@@ -1,5 +1,7 @@
 #include "scenarios/scenario_fields.h"
 
+#include "controllers/ecu_signals.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -52,6 +54,13 @@ std::pair<std::string_view, std::string_view> UnitSuffix(std::string_view key) {
 
 std::string_view UnitFromKey(std::string_view key) { return UnitSuffix(key).second; }
 
+// every ECU input and output name (controllers/ecu_signals.h), the values of controller.fmu_map
+std::vector<std::string_view> EcuSignalNames() {
+  std::vector<std::string_view> names(kEcuInputNames.begin(), kEcuInputNames.end());
+  names.insert(names.end(), kEcuOutputNames.begin(), kEcuOutputNames.end());
+  return names;
+}
+
 template <class T>
 constexpr FieldType TypeOf() {
   if constexpr (std::is_same_v<T, double>) {
@@ -68,6 +77,10 @@ constexpr FieldType TypeOf() {
     return FieldType::kEnum;
   } else if constexpr (std::is_same_v<T, std::vector<double>>) {
     return FieldType::kList;
+  } else if constexpr (std::is_same_v<T, NumberMap>) {
+    return FieldType::kNumberMap;
+  } else if constexpr (std::is_same_v<T, NameMap>) {
+    return FieldType::kNameMap;
   } else {
     static_assert(std::is_same_v<T, std::vector<std::array<double, 2>>> ||
                       std::is_same_v<T, std::vector<std::array<double, 5>>>,
@@ -641,7 +654,7 @@ std::vector<FieldSpec> BuildFields() {
 
   // --- controller ---
   e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller")
-                  .OneOf({"open_loop", "pi", "three_point", "p", "pi_scheduled"}));
+                  .OneOf({"open_loop", "pi", "three_point", "p", "pi_scheduled", "plugin", "fmu"}));
   e.push_back(Entry(AWDSIM_FIELD(controller.sample_time_s), "h: controller period (thesis: 10 ms)")
                   .Above(0)
                   .MultipleOfStep());
@@ -715,6 +728,23 @@ std::vector<FieldSpec> BuildFields() {
                     "within [stiffness_min, stiffness_max]")
                   .Above(0)
                   .MinRows(2));
+  e.push_back(Entry(AWDSIM_FIELD(controller.library),
+                    "plugin: shared library (.so) implementing the controller C ABI")
+                  .PathOf("controller plugin library")
+                  .RequiredWhen("controller.type", "plugin"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.fmu), "fmu: FMI 2.0 co-simulation FMU (.fmu)")
+                  .PathOf("FMU")
+                  .RequiredWhen("controller.type", "fmu"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.parameters),
+                    "plugin, fmu: the controller's own parameters by name; --set "
+                    "controller.parameters.NAME=VALUE sets one"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.fmu_map),
+                    "fmu: FMU variable -> ECU signal, for variables not named like the signal")
+                  .OneOf(EcuSignalNames()));
+  e.push_back(Entry(AWDSIM_FIELD(controller.on_fault),
+                    "a controller fault in a run (NaN output, error, exception): stop (exit 1) "
+                    "or continue with the valve held safe (needle open)")
+                  .OneOf({"stop", "continue"}));
 
   // --- solver ---
   e.push_back(Entry(AWDSIM_FIELD(solver.relative_tolerance), "CVODE rtol").Above(0).AtMost(1e-2));
@@ -814,6 +844,9 @@ std::string_view FieldSpec::TypeName() const {
       return "list";
     case FieldType::kTable:
       return "table";
+    case FieldType::kNumberMap:
+    case FieldType::kNameMap:
+      return "map";
   }
   return "?";
 }
@@ -840,6 +873,11 @@ std::string FieldSpec::RangeText() const {
       return "times >= 0 increasing, values " + BoundsText();
     case FieldType::kList:
       return (min_rows > 0 ? "non-empty, each " : "each ") + BoundsText();
+    case FieldType::kNumberMap:
+      return "{name: number, ...}" +
+             (BoundsText() == "any" ? std::string() : ", each " + BoundsText());
+    case FieldType::kNameMap:
+      return "{name: " + (allowed.empty() ? std::string("name") : joined(allowed)) + ", ...}";
     case FieldType::kTable:
       break;
     case FieldType::kDouble:
@@ -1014,6 +1052,18 @@ std::string FormatFieldValue(const FieldSpec& field, const Scenario& s) {
           std::abort();  // registry error: an enumerator without a name
         } else if constexpr (std::is_same_v<T, std::vector<double>>) {
           return numbers(v);
+        } else if constexpr (std::is_same_v<T, NumberMap> || std::is_same_v<T, NameMap>) {
+          // a flow map with quoted names, "{"a": 1, "b": 2}"
+          std::string out = "{";
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            out += (i > 0 ? ", " : "") + QuoteString(v[i].first) + ": ";
+            if constexpr (std::is_same_v<T, NumberMap>) {
+              out += FormatDouble(v[i].second);
+            } else {
+              out += QuoteString(v[i].second);
+            }
+          }
+          return out + "}";
         } else {
           return rows(v);
         }

@@ -116,6 +116,12 @@ std::string Expectation(const FieldSpec& f) {
     case FieldType::kTable:
       return "a list of " + std::to_string(f.table.columns.size()) + "-number rows" + UnitNote(f) +
              ", " + f.RangeText();
+    case FieldType::kNumberMap:
+      return "a map of name: number entries" + UnitNote(f) +
+             (f.BoundsText() == "any" ? std::string() : ", each" + Within(f.BoundsText()));
+    case FieldType::kNameMap:
+      return "a map of name: name entries, each value one of " +
+             std::string(f.allowed.empty() ? "any name" : "the names in `awdsim keys`");
   }
   return "?";
 }
@@ -590,6 +596,67 @@ std::vector<std::array<double, N>> CheckedTable(const YAML::Node& node, const Fi
   return table;
 }
 
+// the name of one map entry: a non-empty scalar without control characters, given once
+std::string CheckedEntryName(const YAML::Node& key, const FieldSpec& f, const InputLocation& where,
+                             const std::vector<std::string>& seen) {
+  if (!key.IsScalar() || key.Scalar().empty()) {
+    Fail(where, "expected a name as the map key, got " + Describe(key));
+  }
+  const std::string& name = key.Scalar();
+  if (std::any_of(name.begin(), name.end(),
+                  [](char ch) { return static_cast<unsigned char>(ch) < 0x20; })) {
+    Fail(where, "expected a name, got " + Quoted(name) + " (control characters)");
+  }
+  if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+    Fail(where, "duplicate entry " + Quoted(name) + " in " + std::string(f.key));
+  }
+  return name;
+}
+
+// the value of one name-map entry: one of f.allowed (if any)
+std::string CheckedEntryValue(const YAML::Node& value, const FieldSpec& f,
+                              const InputLocation& where, const std::string& name) {
+  const std::string what = std::string(f.key) + "." + name;
+  if (!value.IsScalar() || value.Scalar().empty()) {
+    Fail(where, what + ": expected a name, got " + Describe(value));
+  }
+  const std::string& text = value.Scalar();
+  if (!f.allowed.empty() &&
+      std::find(f.allowed.begin(), f.allowed.end(), text) == f.allowed.end()) {
+    std::string names;
+    for (std::string_view a : f.allowed) names += (names.empty() ? "" : " | ") + std::string(a);
+    Fail(where,
+         what + ": " + Quoted(text) + " is not one of " + names + ValueSuggestion(text, f.allowed));
+  }
+  return text;
+}
+
+template <class Map>
+Map CheckedMap(const YAML::Node& node, const FieldSpec& f, const ValueSite& site,
+               const Locator& locator) {
+  if (!node.IsMap()) FailExpected(site.Here(f), f, "got " + Describe(node));
+  Map map;
+  std::vector<std::string> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
+    const InputLocation key_where = locator.At(key.Mark(), std::string(f.key));
+    std::string name = CheckedEntryName(key, f, key_where, seen);
+    seen.push_back(name);
+    InputLocation where = site.At(value, f);
+    where.key = std::string(f.key) + "." + Printable(name);
+    if constexpr (std::is_same_v<Map, NumberMap>) {
+      const double v = CheckedElement(value, where, std::string(f.key) + "." + Printable(name),
+                                      f.min, f.max, f.nonzero);
+      map.emplace_back(std::move(name), v);
+    } else {
+      std::string v = CheckedEntryValue(value, f, where, Printable(name));
+      map.emplace_back(std::move(name), std::move(v));
+    }
+  }
+  return map;
+}
+
 // the folder relative paths are resolved against: the scenario file's, else the current one
 std::filesystem::path BaseFolder(const Locator& locator, const InputLocation& where) {
   std::error_code ec;
@@ -696,6 +763,8 @@ void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key
           access.mut(s) = CheckedSchedule(value, f, site, origin.points);
         } else if constexpr (std::is_same_v<T, std::vector<double>>) {
           access.mut(s) = CheckedList(value, f, site);
+        } else if constexpr (std::is_same_v<T, NumberMap> || std::is_same_v<T, NameMap>) {
+          access.mut(s) = CheckedMap<T>(value, f, site, locator);
         } else {
           access.mut(s) = CheckedTable<std::tuple_size_v<typename T::value_type>>(value, f, site);
         }
@@ -886,6 +955,47 @@ void ApplyOverrideImpl(Scenario& s, const std::string& arg, Origins& origins) {
   }
   const std::string key = arg.substr(0, eq);
   const FieldSpec* f = FindField(key);
+  const auto last_dot = key.rfind('.');
+  const FieldSpec* map_field =
+      f == nullptr && last_dot != std::string::npos ? FindField(key.substr(0, last_dot)) : nullptr;
+  if (map_field != nullptr &&
+      (map_field->type == FieldType::kNumberMap || map_field->type == FieldType::kNameMap)) {
+    // KEY.NAME=VALUE sets (or adds) one entry of a map-valued key
+    const std::string name = key.substr(last_dot + 1);
+    const Locator locator{file, static_cast<int>(eq + 1), true, ""};
+    YAML::Node value;
+    try {
+      value = YAML::Load(arg.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      Fail(locator.At(e.mark, key), "YAML syntax error in the value: " + Printable(e.msg));
+    }
+    InputLocation where = locator.At(value.Mark(), key);
+    if (name.empty()) Fail(where, "expected " + std::string(map_field->key) + ".NAME=VALUE");
+    std::visit(
+        [&](const auto& access) {
+          using T = std::remove_cvref_t<decltype(access.get(s))>;
+          if constexpr (std::is_same_v<T, NumberMap> || std::is_same_v<T, NameMap>) {
+            T& map = access.mut(s);
+            typename T::value_type::second_type v{};
+            if constexpr (std::is_same_v<T, NumberMap>) {
+              v = CheckedElement(value, where, key, map_field->min, map_field->max,
+                                 map_field->nonzero);
+            } else {
+              v = CheckedEntryValue(value, *map_field, where, name);
+            }
+            for (auto& entry : map) {
+              if (entry.first == name) {
+                entry.second = v;
+                return;
+              }
+            }
+            map.emplace_back(name, v);
+          }
+        },
+        map_field->access);
+    origins.keys[std::string(map_field->key)] = Origin{where, {}};
+    return;
+  }
   if (f == nullptr) {
     if (IsSection(key)) {
       Fail(InputLocation{file, 1, 1, key},

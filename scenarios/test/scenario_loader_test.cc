@@ -388,7 +388,7 @@ TEST(ScenarioLoaderErrors, StringRules) {
   std::string pid = kMinimal;
   pid.replace(pid.find("open_loop"), 9, "pid");
   ExpectError(pid, 6, 9, "controller.type",
-              "expected one of open_loop | pi | three_point | p | pi_scheduled, got 'pid'");
+              "got 'pid'; did you mean 'pi'?");
 }
 
 TEST(ScenarioLoaderErrors, DuplicateKeys) {
@@ -649,6 +649,73 @@ TEST(DescribeKeys, ListsEveryFieldWithTypeUnitDefaultRangeMeaning) {
   }
   EXPECT_THAT(table, HasSubstr("> coupling.feed_pressure_Pa"));
   EXPECT_THAT(table, HasSubstr("integer multiple of step_s"));
+}
+
+}  // namespace
+}  // namespace awdsim
+
+// --- map-valued keys (controller.parameters, controller.fmu_map) ---------------------------
+
+namespace awdsim {
+namespace {
+
+TEST(ScenarioMaps, LoadKeepFileOrderDumpAndReload) {
+  const Scenario s = LoadScenarioString(WithLine("  parameters: {kp: 2.5e6, ti_s: 0.1}\n"
+                                                 "  fmu_map:\n"
+                                                 "    p_meas: pressure_measured_Pa\n"
+                                                 "    'u.delta': stiffness_cmd_Pa_s_m3\n"),
+                                        "t.yaml");
+  ASSERT_EQ(s.controller.parameters.size(), 2u);
+  EXPECT_EQ(s.controller.parameters[0], (std::pair<std::string, double>{"kp", 2.5e6}));
+  EXPECT_EQ(s.controller.parameters[1], (std::pair<std::string, double>{"ti_s", 0.1}));
+  ASSERT_EQ(s.controller.fmu_map.size(), 2u);
+  EXPECT_EQ(s.controller.fmu_map[1].first, "u.delta");
+  EXPECT_EQ(s.controller.fmu_map[1].second, "stiffness_cmd_Pa_s_m3");
+  // the resolved dump reads back to the same scenario, bit for bit
+  const Scenario back = LoadScenarioString(DumpResolvedYaml(s), "resolved.yaml");
+  EXPECT_EQ(Bits(back), Bits(s));
+  EXPECT_THAT(DumpResolvedYaml(s), HasSubstr("parameters: {\"kp\": 2500000, \"ti_s\": 0.1}"));
+}
+
+TEST(ScenarioMaps, SetReplacesTheMapOrOneEntry) {
+  const std::string file = WithLine("  parameters: {kp: 1, ti_s: 0.1}\n");
+  const Scenario whole = LoadScenarioString(file, "t.yaml", {"controller.parameters={a: 3}"});
+  ASSERT_EQ(whole.controller.parameters.size(), 1u);
+  EXPECT_EQ(whole.controller.parameters[0].first, "a");
+  const Scenario one = LoadScenarioString(
+      file, "t.yaml", {"controller.parameters.ti_s=0.2", "controller.parameters.new_one=-4"});
+  ASSERT_EQ(one.controller.parameters.size(), 3u);
+  EXPECT_EQ(one.controller.parameters[0].second, 1.0);
+  EXPECT_EQ(one.controller.parameters[1].second, 0.2);
+  EXPECT_EQ(one.controller.parameters[2], (std::pair<std::string, double>{"new_one", -4.0}));
+  const Scenario mapped =
+      LoadScenarioString(kMinimal, "t.yaml", {"controller.fmu_map.p=pressure_measured_Pa"});
+  ASSERT_EQ(mapped.controller.fmu_map.size(), 1u);
+  EXPECT_EQ(mapped.controller.fmu_map[0].second, "pressure_measured_Pa");
+}
+
+TEST(ScenarioMaps, ErrorsNameTheEntry) {
+  ExpectError(WithLine("  parameters: [1, 2]\n"), 8, 15, "controller.parameters",
+              "expected a map of name: number entries, got a sequence");
+  ExpectError(WithLine("  parameters: {kp: fast}\n"), 8, 20, "controller.parameters.kp",
+              "controller.parameters.kp: expected a finite number, got 'fast'");
+  ExpectError(WithLine("  parameters: {kp: .nan}\n"), 8, 20, "controller.parameters.kp",
+              "NaN and infinities are not accepted");
+  ExpectError(WithLine("  parameters:\n    kp: 1\n    kp: 2\n"), 10, 5, "controller.parameters",
+              "duplicate");
+  ExpectError(WithLine("  fmu_map: {p: pressure_measured_bar}\n"), 8, 16, "controller.fmu_map.p",
+              "did you mean 'pressure_measured_Pa'?");
+  ExpectError(WithLine("  fmu_map: {p: pressure_Pa}\n"), 8, 16, "controller.fmu_map.p",
+              "is not one of time_s | pressure_measured_Pa");
+  ExpectError(kMinimal, 1, 26, "controller.parameters.kp", "expected a finite number",
+              {"controller.parameters.kp=abc"});
+  // plugin and fmu need their file; on_fault is one of two words
+  ExpectError(kMinimal, 1, 17, "controller.library", "needed because controller.type is 'plugin'",
+              {"controller.type=plugin"});
+  ExpectError(kMinimal, 1, 17, "controller.fmu", "needed because controller.type is 'fmu'",
+              {"controller.type=fmu"});
+  ExpectError(WithLine("  on_fault: ignore\n"), 8, 13, "controller.on_fault",
+              "one of stop | continue");
 }
 
 }  // namespace

@@ -71,6 +71,18 @@ inline std::vector<std::uint64_t> Bits(const Scenario& s) {
           } else if constexpr (std::is_same_v<T, std::vector<double>>) {
             out.push_back(v.size());
             for (double x : v) out.push_back(std::bit_cast<std::uint64_t>(x));
+          } else if constexpr (std::is_same_v<T, NumberMap>) {
+            out.push_back(v.size());
+            for (const auto& [name, x] : v) {
+              out.push_back(std::hash<std::string>{}(name));
+              out.push_back(std::bit_cast<std::uint64_t>(x));
+            }
+          } else if constexpr (std::is_same_v<T, NameMap>) {
+            out.push_back(v.size());
+            for (const auto& [name, x] : v) {
+              out.push_back(std::hash<std::string>{}(name));
+              out.push_back(std::hash<std::string>{}(x));
+            }
           } else {
             rows(v);
           }

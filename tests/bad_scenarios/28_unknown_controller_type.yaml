@@ -1,4 +1,4 @@
-# expect: key 'controller.type': expected one of open_loop | pi | three_point | p | pi_scheduled, got 'pid'
+# expect: key 'controller.type': expected one of open_loop | pi | three_point | p | pi_scheduled
 # line: 8
 name: pid
 duration_s: 4
