@@ -387,8 +387,7 @@ TEST(ScenarioLoaderErrors, StringRules) {
               "duplicate key (first given at line 5)");
   std::string pid = kMinimal;
   pid.replace(pid.find("open_loop"), 9, "pid");
-  ExpectError(pid, 6, 9, "controller.type",
-              "got 'pid'; did you mean 'pi'?");
+  ExpectError(pid, 6, 9, "controller.type", "got 'pid'; did you mean 'pi'?");
 }
 
 TEST(ScenarioLoaderErrors, DuplicateKeys) {
