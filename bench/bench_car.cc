@@ -362,7 +362,7 @@ class CarLoop {
     options.absolute_tolerance = driveline_.DefaultAbsoluteTolerance();
     options.max_steps = s.solver.max_steps_per_macro_step;
     options.initial_step_s = s.solver.initial_step_s;
-    options.stop_at_outputs = true;
+    options.stop_at_outputs = s.solver.stop_at_macro_steps;
     options.max_order = s.solver.max_order;
     solver_ = std::make_unique<awdsim::CvodeSolver>(&driveline_, 0.0, steady.state, options);
     sensor_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
@@ -595,8 +595,10 @@ void CvodeCounters(benchmark::State& state, const awdsim::CvodeStats& c, long ma
   state.counters["jac_per_macro_step"] = static_cast<double>(c.jacobian_evaluations) / n;
 }
 
+// Arg: solver.stop_at_macro_steps (1: a CVODE stop time at every macro step, 0: the default)
 void BM_CarMacroStep(benchmark::State& state) {
-  const awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
+  awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
+  scenario.solver.stop_at_macro_steps = state.range(0) != 0;
   awdsim::RunHealth health;
   for (auto _ : state) {
     awdsim::CarSimulation sim(scenario);
@@ -607,7 +609,7 @@ void BM_CarMacroStep(benchmark::State& state) {
   PerMacroStep(state, health.macro_steps, scenario.duration_s);
   CvodeCounters(state, health.cvode, health.macro_steps);
 }
-BENCHMARK(BM_CarMacroStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CarMacroStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // CarSimulation's construction alone (two .tir files read, steady-state search, signal table),
 // which BM_CarMacroStep includes once per run

@@ -72,6 +72,11 @@ struct SolverParams {
   /// estimate, which costs extra evaluations and a rejected step at most restarts
   double initial_step_s{1e-5};
   int max_order{5};  ///< BDF order limit, [1, 5] (2 is A-stable: lightly damped shaft modes)
+  /// true: a CVODE stop time at every macro step, so its internal steps never pass one; false:
+  /// they run on past it, on the first-order-hold extrapolation of the chassis data, which the
+  /// next macro step replaces (an O(h^2) change of the input). The bench's inputs are constant
+  /// between restarts, so there both give the same solution.
+  bool stop_at_macro_steps{false};
 };
 
 /// What the run writes.

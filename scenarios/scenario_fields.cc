@@ -760,6 +760,9 @@ std::vector<FieldSpec> BuildFields() {
                     "CVODE BDF order limit (2 is A-stable: lightly damped shaft modes)")
                   .AtLeast(1)
                   .AtMost(5));
+  e.push_back(Entry(AWDSIM_FIELD(solver.stop_at_macro_steps),
+                    "stop CVODE at every macro step (true), or let its steps run past on the "
+                    "extrapolated chassis data (false: about half the steps)"));
 
   // --- output ---
   e.push_back(

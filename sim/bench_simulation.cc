@@ -112,6 +112,7 @@ BenchSimulation::BenchSimulation(const Scenario& scenario)
   options.max_steps = scenario.solver.max_steps_per_macro_step;
   options.initial_step_s = scenario.solver.initial_step_s;
   options.max_order = scenario.solver.max_order;
+  options.stop_at_outputs = scenario.solver.stop_at_macro_steps;
   solver_ = std::make_unique<CvodeSolver>(plant_.get(), 0.0, y0, options);
   ecu_.Reset(p0);
 }

@@ -120,7 +120,7 @@ CarSimulation::CarSimulation(const Scenario& scenario)
   options.absolute_tolerance = driveline_.DefaultAbsoluteTolerance();
   options.max_steps = scenario.solver.max_steps_per_macro_step;
   options.initial_step_s = scenario.solver.initial_step_s;
-  options.stop_at_outputs = true;
+  options.stop_at_outputs = scenario.solver.stop_at_macro_steps;
   options.max_order = scenario.solver.max_order;
   solver_ = std::make_unique<CvodeSolver>(&driveline_, 0.0, steady.state, options);
   ecu_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
@@ -254,7 +254,8 @@ void CarSimulation::Run() {
     driveline_.SetInputs(inputs_);
     // a discrete jump (a throttle or brake breakpoint, a needle step) restarts CVODE; the
     // chassis-held ground data and the path follower's corrections change a little every step
-    // and do not (the stop time at t + h makes them apply from exactly t)
+    // and do not: they apply from t on (with solver.stop_at_macro_steps exactly; without it
+    // CVODE may already have stepped past t on their extrapolation, which they now correct)
     if (k > 0 &&
         (scheduled_throttle_ != scheduled_before || inputs_.brake_torque_Nm[0] != brake_before ||
          inputs_.valve_stiffness_Pa_s_m3 != stiffness_before))

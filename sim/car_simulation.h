@@ -10,13 +10,14 @@
 ///   2. the valve actuator moves toward the command (stepper)
 ///   3. the driver sets throttle, brakes and steering; the chassis reports each wheel's ground
 ///      velocity, load and the road friction under it
-///   4. the driveline + coupling integrate to t + h with those held (CVODE, stop time at t + h;
-///      a restart only where a discrete input jumps: throttle, brake, valve stiffness)
+///   4. the driveline + coupling integrate to t + h with those held (CVODE; a restart only where
+///      a discrete input jumps: throttle, brake, valve stiffness; its internal steps may run past
+///      t + h on the extrapolated ground data unless solver.stop_at_macro_steps)
 ///   5. the tyre forces averaged over the step (trapezoid of its two ends) go to the chassis;
 ///      ODE steps the chassis to t + h
 ///   6. signals are logged
-/// The chassis velocities are held over the step (a first-order hold error O(h), which the
-/// convergence test bounds as step_s halves).
+/// The chassis data are extrapolated over the step from their last change (first-order hold,
+/// DrivelineInputs::At), an error the convergence test bounds as step_s halves.
 
 #include <memory>
 #include <optional>

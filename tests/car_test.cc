@@ -173,6 +173,32 @@ TEST(Car, LaunchMetricsConvergeAsTheStepHalves) {
       << r1.metrics.peak_front_slip_ratio << " vs " << r2.metrics.peak_front_slip_ratio;
 }
 
+// Letting CVODE step past the macro step on the extrapolated chassis data (the default) instead
+// of stopping at each one changes the driveline's input by the extrapolation error, a second
+// difference of the chassis data, O(h^2), which the next macro step corrects. Measured, the
+// launch metrics then differ by about 1e-6 relative, the level of CVODE's rtol (1e-6); the test
+// allows 1e-4 (rtol accumulated over the run's steps, and 100x under the 1 % that halving the
+// step may change them), the build-up time 0.1 ms (a tenth of a macro step).
+TEST(Car, SteppingPastMacroStepsAgreesWithStoppingAtThem) {
+  const CarRun across = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=4"});
+  const CarRun stop =
+      RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=4", "solver.stop_at_macro_steps=true"});
+  const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-4 * std::abs(b); };
+  const CarMetrics& a = across.metrics;
+  const CarMetrics& b = stop.metrics;
+  EXPECT_TRUE(close(a.speed_gain_1s_m_s, b.speed_gain_1s_m_s))
+      << a.speed_gain_1s_m_s << " vs " << b.speed_gain_1s_m_s;
+  EXPECT_TRUE(close(a.speed_gain_3s_m_s, b.speed_gain_3s_m_s))
+      << a.speed_gain_3s_m_s << " vs " << b.speed_gain_3s_m_s;
+  EXPECT_TRUE(close(a.rear_torque_share, b.rear_torque_share))
+      << a.rear_torque_share << " vs " << b.rear_torque_share;
+  EXPECT_TRUE(close(a.rear_torque_final_Nm, b.rear_torque_final_Nm))
+      << a.rear_torque_final_Nm << " vs " << b.rear_torque_final_Nm;
+  EXPECT_TRUE(close(a.peak_front_slip_ratio, b.peak_front_slip_ratio))
+      << a.peak_front_slip_ratio << " vs " << b.peak_front_slip_ratio;
+  EXPECT_NEAR(a.rear_torque_build_up_time_s, b.rear_torque_build_up_time_s, 1e-4);
+}
+
 // Same scenario, same build: bit-identical signals.
 TEST(Car, RunsAreDeterministic) {
   const CarRun a = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=1.5"});
