@@ -2,14 +2,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/input_error.h"
 #include "controllers/controller.h"
+#include "controllers/existing_controller.h"
 #include "controllers/open_loop_controller.h"
 #include "controllers/p_controller.h"
 #include "controllers/pi_controller.h"
 #include "controllers/pi_scheduled_controller.h"
+#include "controllers/setpoint_handover.h"
 #include "controllers/three_point_controller.h"
 
 namespace awdsim {
@@ -47,9 +50,17 @@ void CheckControllerParams(const ControllerParams& params) {
   const std::string& type = params.type;
   const bool closed_loop =
       type == "pi" || type == "p" || type == "three_point" || type == "pi_scheduled";
-  if (closed_loop && params.pressure_setpoint_schedule.empty()) {
+  const bool torque_share = params.setpoint_source == "torque_share";
+  if (closed_loop && !torque_share && params.pressure_setpoint_schedule.empty()) {
     Refuse("controller.pressure_setpoint_schedule",
            "required key is missing (needed because controller.type is '" + type + "')");
+  }
+  // the torque ratio the ECU knows: the car master fills it in, a bench scenario must give it
+  if ((type == "existing" || (closed_loop && torque_share)) && !(params.ecu_torque_ratio > 0.0)) {
+    Refuse("controller.ecu_torque_ratio",
+           "required key is missing (needed because controller.type is '" + type + "'" +
+               (type == "existing" ? "" : " with controller.setpoint_source 'torque_share'") +
+               "; the car fills it in from the driveline, a bench scenario must give it)");
   }
   if (type == "p" && !(params.gain_s_m3 > 0.0)) {
     Refuse("controller.gain_s_m3",
@@ -81,10 +92,17 @@ void CheckControllerParams(const ControllerParams& params) {
 std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
   CheckControllerParams(params);
   if (params.type == "open_loop") return std::make_unique<OpenLoopController>(params);
-  if (params.type == "pi") return std::make_unique<PiController>(params);
-  if (params.type == "three_point") return std::make_unique<ThreePointController>(params);
-  if (params.type == "p") return std::make_unique<PController>(params);
-  if (params.type == "pi_scheduled") return std::make_unique<PiScheduledController>(params);
+  if (params.type == "existing") return std::make_unique<ExistingController>(params);
+  std::unique_ptr<Controller> loop;
+  if (params.type == "pi") loop = std::make_unique<PiController>(params);
+  if (params.type == "three_point") loop = std::make_unique<ThreePointController>(params);
+  if (params.type == "p") loop = std::make_unique<PController>(params);
+  if (params.type == "pi_scheduled") loop = std::make_unique<PiScheduledController>(params);
+  // the car's torque-share set-point hands over to the existing control (thesis ch. 6.4)
+  if (loop && params.setpoint_source == "torque_share") {
+    return std::make_unique<SetpointHandover>(params, std::move(loop));
+  }
+  if (loop) return loop;
   if (params.type == "plugin" || params.type == "fmu") {
     Refuse("controller.type", "'" + params.type + "' controllers are not available in this build");
   }

@@ -12,7 +12,7 @@
 namespace awdsim {
 
 struct ControllerParams {
-  /// open_loop | pi | three_point | p | pi_scheduled | plugin | fmu
+  /// open_loop | pi | three_point | p | pi_scheduled | existing | plugin | fmu
   std::string type{"open_loop"};
   double sample_time_s{0.01};  ///< h: controller period (thesis: 10 ms), > 0
   /// open loop: commanded stiffness over time, [time_s, stiffness_Pa_s_m3]
@@ -63,6 +63,46 @@ struct ControllerParams {
   /// exception): "stop" ends the run with exit 1; "continue" holds the valve in its safe state
   /// (needle open, unpowered) to the end. Either way the fault is logged as an event.
   std::string on_fault{"stop"};
+
+  // --- the car's pressure set-point (thesis ch. 6.4; controllers/setpoint.h) ---
+  /// where the closed loops' set-point comes from: schedule (pressure_setpoint_schedule) |
+  /// torque_share (rear_torque_share of the engine torque, with hand-over to `existing`)
+  std::string setpoint_source{"schedule"};
+  double rear_torque_share{0.45};  ///< share of the driving torque to the rear axle, [0, 1]
+  /// minimum set-point, > p_f so that the loop closes the valve at rest (thesis ch. 7.2: "a bit
+  /// higher than ground pressure"), >= 0
+  double setpoint_min_Pa{5.0e5};
+  /// coupling torque per engine torque at a 100 % rear share, i_g·i_f/i_r as the ECU knows the
+  /// ratios (selected gear, front and rear final drives); NaN: the car master fills it in from
+  /// the driveline (the gear as the gearbox reports it; the car does not shift), > 0
+  double ecu_torque_ratio{NAN};
+  /// K_T the ECU assumes, coupling torque per pressure above return: n·A·r_m·μ0 of the default
+  /// clutch (16·2e-3 m²·0.055 m·0.10 = 1.76e-4 Nm/Pa; PARAMETERS.md 190 (100–250) Nm/MPa), > 0
+  double ecu_clutch_torque_gain_Nm_Pa{1.76e-4};
+  double ecu_clutch_return_pressure_Pa{3.0e5};  ///< p_ret the ECU assumes (default clutch), >= 0
+  /// effective rolling radius the ECU converts wheel speeds with (TNO 205/60 R15 at ≈ 4 kN), > 0
+  double ecu_wheel_radius_m{0.305};
+  /// torque_share: hand over to `existing` when the front wheels' slip (mean front wheel speed
+  /// times radius against vehicle speed, relative) exceeds this, > 0; hand back below half
+  double handover_front_slip{0.15};
+
+  // --- existing: today's control (thesis ch. 1.2; controllers/existing_controller.h) ---
+  /// supposed differential speed per vehicle speed, ω_sup = this·v: a front-rear tyre slip
+  /// difference Δs the ECU's designer assumed, Δs·i_a/r = 0.02·2.0/0.305 m, > 0
+  double existing_supposed_slip_rad_m{0.13};
+  /// slip mode when the measured |ω| > factor·ω_sup + margin; left below half of that
+  double existing_slip_mode_factor{2.0};        ///< > 1
+  double existing_slip_mode_margin_rad_s{1.0};  ///< >= 0
+  /// accelerator anticipation: the wanted torque uses max(T_e, accelerator·this), the engine's
+  /// full-load torque as the ECU knows it (270 Nm, PARAMETERS.md), >= 0
+  double existing_full_load_torque_Nm{270.0};
+  /// brake mode: δ = δ_min + (this − δ_min)·max(0, 1 − v/open_speed), >= stiffness_min
+  double existing_brake_stiffness_Pa_s_m3{1.0e12};
+  double existing_brake_open_speed_m_s{5.0};  ///< fully open from this speed on, > 0
+  /// oil-temperature protection: the wanted torque falls linearly from 1 at derate_start to 0
+  /// at cutoff, above which the valve is unpowered (PARAMETERS.md: off above ~97–100 °C, H)
+  double existing_derate_start_degC{90.0};
+  double existing_cutoff_degC{100.0};  ///< > derate_start
 };
 
 }  // namespace awdsim

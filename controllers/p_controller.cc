@@ -2,10 +2,12 @@
 
 #include <algorithm>
 
+#include "controllers/setpoint.h"
+
 namespace awdsim {
 
 ValveCommand PController::Step(const EcuInputs& in) {
-  const double r = params_.pressure_setpoint_schedule.ValueAt(in.time_s);
+  const double r = PressureSetpoint_Pa(params_, in);
   const double e = r - in.pressure_measured_Pa;
   const double v = params_.p_bias_Pa_s_m3 + params_.gain_s_m3 * e;  // δ0 + K·e
   const double u = std::clamp(v, params_.stiffness_min_Pa_s_m3, params_.stiffness_max_Pa_s_m3);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/setpoint.h"
+
 namespace awdsim {
 
 PiController::PiController(const ControllerParams& params) : params_(params) { Reset(); }
@@ -17,7 +19,7 @@ void PiController::Reset() {
 
 ValveCommand PiController::Step(const EcuInputs& in) {
   const double h = params_.sample_time_s;
-  const double r = params_.pressure_setpoint_schedule.ValueAt(in.time_s);
+  const double r = PressureSetpoint_Pa(params_, in);
   const double e = r - in.pressure_measured_Pa;
   // integral with the current error (thesis: the sum runs to i = k) and tracking to k − 1
   integral_ += params_.gain_s_m3 * h / params_.integral_time_s * e +

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/setpoint.h"
+
 namespace awdsim {
 
 PiScheduledController::PiScheduledController(const ControllerParams& params, bool bumpless_transfer)
@@ -23,7 +25,7 @@ void PiScheduledController::Reset() {
 
 ValveCommand PiScheduledController::Step(const EcuInputs& in) {
   const double h = params_.sample_time_s;
-  const double r = params_.pressure_setpoint_schedule.ValueAt(in.time_s);
+  const double r = PressureSetpoint_Pa(params_, in);
   const double e = r - in.pressure_measured_Pa;
   // schedule: K from the ECU's slip speed, Ti from the last command, each interval left only
   // past its boundary's hysteresis band

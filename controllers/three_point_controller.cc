@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/setpoint.h"
+
 namespace awdsim {
 
 ThreePointController::ThreePointController(const ControllerParams& params) : params_(params) {
@@ -15,7 +17,7 @@ void ThreePointController::Reset() {
 }
 
 ValveCommand ThreePointController::Step(const EcuInputs& in) {
-  const double r = params_.pressure_setpoint_schedule.ValueAt(in.time_s);
+  const double r = PressureSetpoint_Pa(params_, in);
   const double e = r - in.pressure_measured_Pa;
   const double step = params_.three_point_rate_Pa_s_m3_s * params_.sample_time_s;
   // outside the band move one step toward the set-point, inside hold

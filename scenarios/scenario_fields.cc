@@ -16,16 +16,18 @@ namespace {
 
 // unit suffixes of key names, longest match first; the unit is read off the key so that the
 // name and the `awdsim keys` column cannot disagree
-constexpr std::array<std::pair<std::string_view, std::string_view>, 23> kUnitSuffixes{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 25> kUnitSuffixes{{
     {"_Nm_s_rad", "Nm*s/rad"},
     {"_Pa_s_m3", "Pa*s/m^3"},
     {"_Nm_rad", "Nm/rad"},
     {"_Pa_m3", "Pa/m^3"},
     {"_m3_rad", "m^3/rad"},
+    {"_Nm_Pa", "Nm/Pa"},
     {"_kg_m2", "kg*m^2"},
     {"_kg_m3", "kg/m^3"},
     {"_N_s_m", "N*s/m"},
     {"_rad_s", "rad/s"},
+    {"_rad_m", "rad/m"},
     {"_m_s2", "m/s^2"},
     {"_s_m3", "s/m^3"},
     {"_per_rev", "1/rev"},
@@ -126,11 +128,17 @@ class Entry {
     return *this;
   }
   Entry& Required() {
-    spec_.requirement = {Requirement::Kind::kAlways, {}, {}};
+    spec_.requirement = {Requirement::Kind::kAlways, {}, {}, {}, {}};
     return *this;
   }
   Entry& RequiredWhen(std::string_view selector, std::string_view value) {
-    spec_.requirement = {Requirement::Kind::kWhen, selector, value};
+    spec_.requirement = {Requirement::Kind::kWhen, selector, value, {}, {}};
+    return *this;
+  }
+  /// the RequiredWhen does not apply while the string key `selector` has `value`
+  Entry& Unless(std::string_view selector, std::string_view value) {
+    spec_.requirement.unless_selector = selector;
+    spec_.requirement.unless_value = value;
     return *this;
   }
   Entry& GreaterThan(std::string_view other) {
@@ -654,7 +662,8 @@ std::vector<FieldSpec> BuildFields() {
 
   // --- controller ---
   e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller")
-                  .OneOf({"open_loop", "pi", "three_point", "p", "pi_scheduled", "plugin", "fmu"}));
+                  .OneOf({"open_loop", "pi", "three_point", "p", "pi_scheduled", "existing",
+                          "plugin", "fmu"}));
   e.push_back(Entry(AWDSIM_FIELD(controller.sample_time_s), "h: controller period (thesis: 10 ms)")
                   .Above(0)
                   .MultipleOfStep());
@@ -667,7 +676,8 @@ std::vector<FieldSpec> BuildFields() {
                     "closed loop: pressure set-point over time, [[time_s, pressure], ...]")
                   .Unit("[s, Pa]")
                   .AtLeast(0)
-                  .RequiredWhen("controller.type", "pi"));
+                  .RequiredWhen("controller.type", "pi")
+                  .Unless("controller.setpoint_source", "torque_share"));
   e.push_back(
       Entry(AWDSIM_FIELD(controller.gain_s_m3), "K: PI (and p) gain, stiffness per pressure error")
           .Above(0)
@@ -745,6 +755,65 @@ std::vector<FieldSpec> BuildFields() {
                     "a controller fault in a run (NaN output, error, exception): stop (exit 1) "
                     "or continue with the valve held safe (needle open)")
                   .OneOf({"stop", "continue"}));
+  e.push_back(Entry(AWDSIM_FIELD(controller.setpoint_source),
+                    "closed loop: set-point from the schedule, or torque_share (the car: "
+                    "rear_torque_share of the engine torque, hand-over to existing)")
+                  .OneOf({"schedule", "torque_share"}));
+  e.push_back(Entry(AWDSIM_FIELD(controller.rear_torque_share),
+                    "torque_share and existing: share of the driving torque to the rear axle "
+                    "(thesis: 0.45)")
+                  .AtLeast(0)
+                  .AtMost(1));
+  e.push_back(Entry(AWDSIM_FIELD(controller.setpoint_min_Pa),
+                    "torque_share: minimum pressure set-point (thesis: a bit above ground "
+                    "pressure)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.ecu_torque_ratio),
+                    "coupling torque per engine torque at a 100 % rear share, i_g*i_f/i_r as "
+                    "the ECU knows them")
+                  .Above(0)
+                  .Unset("the car's driveline: selected gear * front final drive / rear final "
+                         "drive"));
+  e.push_back(Entry(AWDSIM_FIELD(controller.ecu_clutch_torque_gain_Nm_Pa),
+                    "K_T the ECU assumes: coupling torque per pressure above return")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.ecu_clutch_return_pressure_Pa),
+                    "p_ret the ECU assumes: clutch torque K_T*(p - p_ret)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.ecu_wheel_radius_m),
+                    "rolling radius the ECU converts wheel speeds with (front slip)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.handover_front_slip),
+                    "torque_share: hand over to existing above this front-wheel slip (back "
+                    "below half)")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_supposed_slip_rad_m),
+                    "existing: supposed differential speed per vehicle speed, w_sup = this*v")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_slip_mode_factor),
+                    "existing: slip mode when |w| > factor*w_sup + margin")
+                  .Above(1));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_slip_mode_margin_rad_s),
+                    "existing: slip mode when |w| > factor*w_sup + margin")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_full_load_torque_Nm),
+                    "existing: wanted torque from max(T_e, accelerator*this)")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_brake_stiffness_Pa_s_m3),
+                    "existing: brake-mode stiffness at standstill, opened with speed")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_brake_open_speed_m_s),
+                    "existing: brake mode fully open from this vehicle speed on")
+                  .Above(0));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_derate_start_degC),
+                    "existing: oil temperature where the wanted torque starts to fall")
+                  .AtLeast(-40)
+                  .AtMost(150));
+  e.push_back(Entry(AWDSIM_FIELD(controller.existing_cutoff_degC),
+                    "existing: oil temperature from which the valve is unpowered (open)")
+                  .AtLeast(-40)
+                  .AtMost(150)
+                  .GreaterThan("controller.existing_derate_start_degC"));
 
   // --- solver ---
   e.push_back(Entry(AWDSIM_FIELD(solver.relative_tolerance), "CVODE rtol").Above(0).AtMost(1e-2));
@@ -1080,7 +1149,11 @@ std::string DefaultText(const FieldSpec& field) {
       return "required";
     case Requirement::Kind::kWhen:
       return "required if " + std::string(field.requirement.selector) + "=" +
-             std::string(field.requirement.value);
+             std::string(field.requirement.value) +
+             (field.requirement.unless_selector.empty()
+                  ? std::string()
+                  : " unless " + std::string(field.requirement.unless_selector) + "=" +
+                        std::string(field.requirement.unless_value));
     case Requirement::Kind::kOptional:
       break;
   }

@@ -84,6 +84,9 @@ struct Requirement {
   Kind kind{Kind::kOptional};
   std::string_view selector;  ///< kWhen: key of a string field, e.g. "controller.type"
   std::string_view value;     ///< kWhen: the selector value that needs this key, e.g. "pi"
+  /// kWhen: except while this string key has unless_value (empty: no exception)
+  std::string_view unless_selector;
+  std::string_view unless_value;
 };
 
 /// A relation to another numeric key, checked after the whole scenario is loaded.

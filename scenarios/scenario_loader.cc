@@ -1062,6 +1062,12 @@ void CheckRequired(const Scenario& s, const Origins& origins, const std::string&
     const auto* sel = std::get_if<FieldAccess<std::string>>(&selector.access);
     if (sel == nullptr) std::abort();  // registry error: selectors are string keys
     if (sel->get(s) != f.requirement.value) continue;
+    if (!f.requirement.unless_selector.empty()) {
+      const auto* unless =
+          std::get_if<FieldAccess<std::string>>(&Field(f.requirement.unless_selector).access);
+      if (unless == nullptr) std::abort();  // registry error: selectors are string keys
+      if (unless->get(s) == f.requirement.unless_value) continue;
+    }
     const std::string because =
         std::string(f.requirement.selector) + " is '" + std::string(f.requirement.value) + "'";
     if (const Origin* given = origins.Find(f.key)) {

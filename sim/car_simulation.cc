@@ -60,6 +60,17 @@ Road MakeRoad(const Scenario& s) {
   return Road(mu, std::move(patches));
 }
 
+// what the ECU knows of the car beyond the bus signals: the torque ratio i_g·i_f/i_r of the
+// selected gear (the gearbox reports its gear; the car does not shift during a run), unless
+// the scenario gives the ECU its own number
+Scenario WithEcuKnowledge(Scenario s) {
+  if (std::isnan(s.controller.ecu_torque_ratio)) {
+    s.controller.ecu_torque_ratio =
+        s.driveline.FrontOverallRatio() / s.driveline.RearFinalDriveRatio();
+  }
+  return s;
+}
+
 // the driving resistance at speed v on a level road: aerodynamic drag and rolling resistance
 double ResistanceForce_N(const VehicleParams& v, double speed_m_s) {
   return 0.5 * v.air_density_kg_m3 * v.drag_area_m2 * speed_m_s * speed_m_s +
@@ -97,7 +108,7 @@ CarSimulation::CarSimulation(const Scenario& scenario)
       road_(MakeRoad(scenario)),
       chassis_(scenario.vehicle, scenario.step_s),
       driveline_(scenario.driveline, scenario.coupling, front_tyre_, rear_tyre_),
-      ecu_(scenario),
+      ecu_(WithEcuKnowledge(scenario)),
       signals_(ChannelNames(),
                static_cast<std::size_t>(std::lround(scenario.duration_s / scenario.step_s)) + 1) {
   steps_total_ = static_cast<long>(signals_.rows()) - 1;

@@ -1,0 +1,36 @@
+#include "controllers/setpoint.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace awdsim {
+namespace {
+
+// below this speed the slip estimate divides by it instead (a launch from rest)
+constexpr double kSlipSpeedFloor_m_s = 1.0;
+
+}  // namespace
+
+double TorqueShareCouplingTorque_Nm(const ControllerParams& p, double engine_torque_Nm) {
+  return p.rear_torque_share * std::max(engine_torque_Nm, 0.0) * p.ecu_torque_ratio;
+}
+
+double ClutchPressureFor_Pa(const ControllerParams& p, double coupling_torque_Nm) {
+  return p.ecu_clutch_return_pressure_Pa + coupling_torque_Nm / p.ecu_clutch_torque_gain_Nm_Pa;
+}
+
+double PressureSetpoint_Pa(const ControllerParams& p, const EcuInputs& in) {
+  if (p.setpoint_source != "torque_share") return p.pressure_setpoint_schedule.ValueAt(in.time_s);
+  const double wanted =
+      ClutchPressureFor_Pa(p, TorqueShareCouplingTorque_Nm(p, in.engine_torque_Nm));
+  return std::max(p.setpoint_min_Pa, wanted);
+}
+
+double FrontWheelSlip(const ControllerParams& p, const EcuInputs& in) {
+  const double front_m_s =
+      p.ecu_wheel_radius_m * 0.5 * (in.wheel_speed_rad_s[0] + in.wheel_speed_rad_s[1]);
+  const double v = in.vehicle_speed_m_s;
+  return (front_m_s - v) / std::max(std::abs(v), kSlipSpeedFloor_m_s);
+}
+
+}  // namespace awdsim

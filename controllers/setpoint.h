@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The closed-loop controllers' pressure set-point r (thesis ch. 6.4) and the ECU's estimate
+/// of front-wheel slip, both from what the ECU sees (EcuInputs) and the constants it assumes
+/// (ControllerParams::ecu_*).
+///
+/// setpoint_source = schedule:      r = pressure_setpoint_schedule(t)          (bench)
+/// setpoint_source = torque_share:  r = max(p_min, p_ret + s·T_e⁺·i/K_T)       (car)
+///
+/// with s the rear torque share (thesis: 45 %, T_r = 0.45·T_e), T_e⁺ = max(T_e, 0) the engine
+/// torque from the bus, i = i_g·i_f/i_r the coupling torque per engine torque at a 100 % share
+/// (the driving torque at the wheels is T_e·i_g·i_f, the rear axle gets T_c·i_r from a coupling
+/// torque T_c), K_T the clutch's torque gain and p_ret its return-spring pressure (the clutch
+/// torque is K_T·(p − p_ret)). Losses are neglected, as the thesis's 0.45·T_e does.
+
+#include "controllers/controller.h"
+#include "controllers/controller_params.h"
+
+namespace awdsim {
+
+/// The coupling torque the torque-share set-point asks for, s·max(T_e, 0)·i [Nm].
+double TorqueShareCouplingTorque_Nm(const ControllerParams& p, double engine_torque_Nm);
+
+/// The pressure that gives coupling torque T_c through the ECU's clutch constants,
+/// p_ret + T_c/K_T [Pa] (no minimum).
+double ClutchPressureFor_Pa(const ControllerParams& p, double coupling_torque_Nm);
+
+/// r at this sample, per p.setpoint_source. No allocation.
+double PressureSetpoint_Pa(const ControllerParams& p, const EcuInputs& in);
+
+/// Front-wheel slip as the ECU estimates it: (r_ecu·(ω_FL + ω_FR)/2 − v)/max(v, 1 m/s) [-]
+/// (the floor keeps it finite at a standstill launch; there it is a speed difference in m/s).
+double FrontWheelSlip(const ControllerParams& p, const EcuInputs& in);
+
+}  // namespace awdsim
