@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/design_command.h"
 #include "common/input_error.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
@@ -35,7 +36,8 @@ constexpr const char* kDescription =
     "Haldex Limited Slip Coupling'. Scenario files (YAML, SI units in every key name) describe\n"
     "a run: the coupling on its test bench (kind: bench) at a constant slip speed, or the whole\n"
     "car (kind: vehicle) in the thesis's launches and circle; the valve driven open loop or by\n"
-    "the thesis's three-point, P, PI or gain-scheduled PI pressure controllers.\n";
+    "the thesis's three-point, P, PI or gain-scheduled PI pressure controllers, or by a model\n"
+    "of the coupling's existing (open-loop) control.\n";
 
 constexpr const char* kFooter =
     "\nExamples:\n"
@@ -45,6 +47,7 @@ constexpr const char* kFooter =
     "  awdsim run scenarios/bench/open_loop_05rpm.yaml --out /tmp/ol5 \\\n"
     "      --set coupling.ideal=true --set coupling.elasticity_Pa_m3=2e13\n"
     "  awdsim check scenarios/bench/pi_10rpm.yaml --set controller.gain_s_m3=5e5\n"
+    "  awdsim design --zeta 0.7 --d 1.5 --out /tmp/design   # gain schedule, poles, Ms\n"
     "  awdsim keys            # every scenario key with unit, default, range and meaning\n"
     "  awdsim plot out/bench_pi_10rpm   # the thesis's figures of a run, as PNG\n"
     "  awdsim tyre tyres/data/TNO_car205_60R15.tir --fz-N 2000,4000,6000 --kappa=-0.2:0.2:41\n"
@@ -168,6 +171,21 @@ int main(int argc, char** argv) {
   plot->add_option("RUN_DIR", run_dir, "a folder written by awdsim run")->required();
   plot->add_option("--out", plot_out, "PNG file to write (default RUN_DIR/plot.png)");
 
+  awdsim::DesignOptions design_options;
+  CLI::App* design = app.add_subcommand(
+      "design",
+      "Print the scheduled PI's gain schedule (K per omega interval, Ti per delta interval,\n"
+      "thesis ch. 5.2.2) and the closed-loop poles and sensitivity peak Ms on the linearised\n"
+      "plant for each delta, scheduled and constant (thesis figs. 5-2 to 5-6); with --out,\n"
+      "write schedule.csv and poles.csv there. The scenario's controller.design_* and\n"
+      "schedule_* keys are used (defaults without a scenario).");
+  design->add_option("SCENARIO", design_options.scenario_path, "scenario file (.yaml), optional");
+  design->add_option("--zeta", design_options.zeta, "design damping zeta (overrides the scenario)");
+  design->add_option("--d", design_options.d, "design speed-up d, w_cl = d*alpha (overrides)");
+  design->add_option("--out", design_options.out_dir, "folder for schedule.csv and poles.csv");
+  design->add_option("--set", design_options.overrides, "override a scenario key; repeatable")
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -181,6 +199,10 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (plot->parsed()) return RunPlotScript(run_dir, plot_out);
+    if (design->parsed()) {
+      awdsim::RunDesignCommand(design_options);
+      return kExitOk;
+    }
     if (tyre->parsed())
       return RunTyreGrid(tir_path, fz_spec, kappa_spec, alpha_spec, mu_road, tyre_out);
     const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
