@@ -1,0 +1,34 @@
+# Thesis ch. 6.4.2 procedure 4: driving in a tight circle at constant speed, which the thesis
+# uses to test the control at constant differential speed and driving torque. The path follower
+# holds a 10 m radius at the start speed (kinematic Ackermann steer plus yaw-rate feedback, and
+# a throttle correction on the speed). In a circle the front axle runs faster than the rear
+# (kinematically by sqrt(1 + (L/R)^2) = 1.035 here): the coupling sees a permanent slip and must
+# not bind.
+# The valve follows the `existing` controller, a model of today's control (thesis ch. 1.2,
+# controllers/existing_controller.h): open loop on the table, the stiffness that gives 45 % of
+# the driving torque at the differential speed it supposes from the vehicle speed; its slip,
+# brake and safe modes.
+name: circle_tight_existing
+kind: vehicle
+duration_s: 8
+step_s: 0.001
+driver:
+  initial_speed_m_s: 4.0
+  circle_radius_m: 10.0
+driveline:
+  gear: 1
+road:
+  surface: tarmac
+coupling:
+  pump_capacity_m3_rad: 0.7e-6   # the car's pump has half the bench pump's capacity (thesis 6.4.1)
+  elasticity_Pa_m3: 9.3e12       # same hydraulics as on the bench
+  initial_pressure_Pa: 3.0e5
+controller:
+  type: existing
+  sample_time_s: 0.01
+  # the ECU designer's constants (not the coupling's): the car's pump has half the bench's
+  # capacity (thesis 6.4.1); p_f as on the bench
+  design_pump_capacity_m3_rad: 0.7e-6
+  design_feed_pressure_Pa: 3.0e5
+  rear_torque_share: 0.45              # the same wanted share as the pressure control's
+  existing_supposed_slip_rad_m: 0.13   # supposed omega = 0.13 rad/m * v: 2 % tyre-slip difference
