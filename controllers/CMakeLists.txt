@@ -9,6 +9,6 @@ if(AWDSIM_BUILD_TESTS)
     SOURCES test/pi_controller_test.cc test/gain_schedule_test.cc
             test/pi_scheduled_controller_test.cc test/three_point_controller_test.cc
             test/p_controller_test.cc test/ecu_signals_test.cc test/existing_controller_test.cc
-            test/setpoint_test.cc
+            test/setpoint_test.cc test/no_allocation_test.cc
     DEPS awdsim_controllers Eigen3::Eigen)
 endif()
