@@ -162,6 +162,29 @@ TEST(Cli, PlotWritesPngOfARunAndRefusesBadFolders) {
   EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
 }
 
+// awdsim design: the schedule of a scenario (with --d over its design_d) printed and written,
+// the car's runs of the existing and pi_scheduled variants from the command line; a design with
+// zeta*d <= 1/2 is bad input
+TEST(Cli, DesignWritesTheScheduleAndCarVariantsRun) {
+  const fs::path dir = TempDir("design");
+  const Result r = Awdsim("design " + Src("scenarios/bench/pi_scheduled_10rpm.yaml") +
+                          " --d 2.5 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("d = 2.5"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "schedule.csv"));
+  EXPECT_TRUE(fs::exists(dir / "poles.csv"));
+  const Result bad = Awdsim("design --zeta 0.7 --d 0.5");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("controller.design_d"), std::string::npos) << bad.err;
+  for (const char* variant : {"existing", "pi_scheduled"}) {
+    const Result run = Awdsim("run " + Src("scenarios/vehicle/circle_tight_") + variant +
+                              ".yaml --set duration_s=0.5 --out " + (dir / variant).string());
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find(std::string("controller ") + variant), std::string::npos) << run.out;
+  }
+  fs::remove_all(dir);
+}
+
 // awdsim tyre: the grid as CSV; the point (4 kN, κ = 0.05) is the hand-computed Magic Formula
 // value of tyres/test (3300.76364426 N, MF 6.2 formulas with the file's coefficients).
 TEST(Cli, TyreGridWritesCsvAndRefusesBadSpecs) {
