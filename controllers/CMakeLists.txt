@@ -2,7 +2,10 @@ awdsim_library(awdsim_controllers
   SOURCES controller_factory.cc ecu_signals.cc existing_controller.cc gain_schedule.cc
           open_loop_controller.cc p_controller.cc pi_controller.cc pi_scheduled_controller.cc
           setpoint.cc setpoint_handover.cc three_point_controller.cc
-  DEPS awdsim_common)
+          plugin_controller.cc builtin_adapter.cc
+  DEPS awdsim_common ${CMAKE_DL_LIBS})
+# position-independent, so a built-in can also be linked into a plugin (examples/plugin_builtin_pi)
+set_target_properties(awdsim_controllers awdsim_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(controllers_test
@@ -11,4 +14,37 @@ if(AWDSIM_BUILD_TESTS)
             test/p_controller_test.cc test/ecu_signals_test.cc test/existing_controller_test.cc
             test/setpoint_test.cc test/no_allocation_test.cc
     DEPS awdsim_controllers Eigen3::Eigen)
+
+  # test plugins, one per fault (test/plugin_faults/fault_plugin.c with one FAULT_* macro each)
+  set(awdsim_fault_plugins healthy no_symbol null_table wrong_abi no_step create_null
+      step_status step_nan step_inf)
+  foreach(fault IN LISTS awdsim_fault_plugins)
+    add_library(plugin_fault_${fault} MODULE test/plugin_faults/fault_plugin.c)
+    string(TOUPPER "FAULT_${fault}" macro)
+    target_compile_definitions(plugin_fault_${fault} PRIVATE ${macro})
+    target_include_directories(plugin_fault_${fault} PRIVATE ${PROJECT_SOURCE_DIR})
+    set_target_properties(plugin_fault_${fault} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+                          C_VISIBILITY_PRESET hidden PREFIX "")
+    list(APPEND awdsim_fault_plugin_defs
+         "AWDSIM_PLUGIN_${macro}=\"$<TARGET_FILE:plugin_fault_${fault}>\"")
+  endforeach()
+  add_library(plugin_fault_throwing MODULE test/plugin_faults/throwing_plugin.cc)
+  target_include_directories(plugin_fault_throwing PRIVATE ${PROJECT_SOURCE_DIR})
+  set_target_properties(plugin_fault_throwing PROPERTIES CXX_VISIBILITY_PRESET hidden PREFIX "")
+  list(APPEND awdsim_fault_plugin_defs
+       "AWDSIM_PLUGIN_FAULT_THROWING=\"$<TARGET_FILE:plugin_fault_throwing>\"")
+  set(AWDSIM_FAULT_PLUGIN_DEFS ${awdsim_fault_plugin_defs} CACHE INTERNAL
+      "compile definitions naming the fault test plugins")
+
+  awdsim_test(plugin_controller_test
+    SOURCES test/plugin_controller_test.cc
+    DEPS awdsim_controllers)
+  target_compile_definitions(plugin_controller_test PRIVATE ${awdsim_fault_plugin_defs}
+    "AWDSIM_PLUGIN_PI=\"$<TARGET_FILE:awdsim_plugin_pi>\""
+    "AWDSIM_PLUGIN_BUILTIN_PI=\"$<TARGET_FILE:awdsim_plugin_builtin_pi>\"")
+  add_dependencies(plugin_controller_test plugin_fault_throwing awdsim_plugin_pi
+                   awdsim_plugin_builtin_pi)
+  foreach(fault IN LISTS awdsim_fault_plugins)
+    add_dependencies(plugin_controller_test plugin_fault_${fault})
+  endforeach()
 endif()

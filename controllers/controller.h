@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "controllers/controller_params.h"
 
@@ -48,6 +49,9 @@ class Controller {
   virtual void Reset() = 0;
   /// One controller period. Must not allocate.
   virtual ValveCommand Step(const EcuInputs& in) = 0;
+  /// Empty while healthy; after a fault (a plugin's error status, exception or non-finite
+  /// output) what went wrong. The master then drives the valve to its safe state.
+  virtual std::string_view fault_message() const { return {}; }
 };
 
 /// Refuses parameters the scenario registry cannot check by itself yet, with an InputError at

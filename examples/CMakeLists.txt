@@ -1,0 +1,3 @@
+# Example controller plugins, built with the project and used by its tests.
+add_subdirectory(plugin_pi)
+add_subdirectory(plugin_builtin_pi)
