@@ -1,0 +1,148 @@
+// Cost of one controller step (one 10 ms controller period of the ECU), for every built-in type
+// and for the built-in PI through the plugin ABI, side by side in one process:
+//
+//   BM_ControllerStep/TYPE      the built-in C++ controller, direct virtual call
+//   BM_ControllerStepAbi/pi     the same PI through its adapter table and PluginController,
+//                               in-process (the ABI's struct copies and checks, no dlopen)
+//   BM_ControllerStepPlugin/builtin_pi_so   the same PI from a dlopen'd shared library
+//   BM_ControllerStepPlugin/plugin_pi_c     the C example plugin (examples/plugin_pi)
+//
+// The types are every allowed value of controller.type in the scenario registry except the
+// ones that are not built-ins (plugin, fmu), so a type added later is measured without editing
+// this file. Each type's parameters come from the first scenario file under scenarios/ that
+// uses it; the inputs are a recorded-like sequence of 1000 samples (seeded), cycled.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "controllers/builtin_adapter.h"
+#include "controllers/controller.h"
+#include "controllers/plugin_controller.h"
+#include "scenarios/scenario_fields.h"
+#include "scenarios/scenario_loader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSamples = 1000;
+
+// the first scenario (sorted by path, bench before vehicle) whose controller.type is `type`
+bool FindScenario(const std::string& type, awdsim::Scenario* out) {
+  std::vector<fs::path> files;
+  for (const char* dir : {"scenarios/bench", "scenarios/vehicle"}) {
+    std::vector<fs::path> in_dir;
+    for (const auto& e : fs::directory_iterator(fs::path(AWDSIM_SOURCE_DIR) / dir))
+      if (e.path().extension() == ".yaml") in_dir.push_back(e.path());
+    std::sort(in_dir.begin(), in_dir.end());
+    files.insert(files.end(), in_dir.begin(), in_dir.end());
+  }
+  for (const fs::path& f : files) {
+    awdsim::Scenario s = awdsim::LoadScenarioFile(f.string());
+    if (s.controller.type == type) {
+      *out = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+// what the ECU sees: the pressure reading scattered around the set-point, slip and bus signals
+// varying, 10 ms apart
+std::vector<awdsim::EcuInputs> Inputs(const awdsim::ControllerParams& p) {
+  std::mt19937 rng(2026);
+  std::normal_distribution<double> noise_Pa(0.0, 2.0e5);
+  std::uniform_real_distribution<double> slip_rad_s(0.3, 2.5), torque_Nm(0.0, 300.0);
+  std::vector<awdsim::EcuInputs> seq(kSamples);
+  for (int k = 0; k < kSamples; ++k) {
+    awdsim::EcuInputs& in = seq[static_cast<std::size_t>(k)];
+    in.time_s = p.sample_time_s * k;
+    const double r = p.pressure_setpoint_schedule.empty()
+                         ? 3.0e6
+                         : p.pressure_setpoint_schedule.ValueAt(in.time_s);
+    in.pressure_measured_Pa = r + noise_Pa(rng);
+    in.slip_speed_rad_s = slip_rad_s(rng);
+    in.engine_torque_Nm = torque_Nm(rng);
+    in.vehicle_speed_m_s = 10.0;
+    in.accelerator = 0.5;
+  }
+  return seq;
+}
+
+void StepLoop(benchmark::State& state, awdsim::Controller& c,
+              const std::vector<awdsim::EcuInputs>& inputs) {
+  c.Reset();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    awdsim::ValveCommand cmd = c.Step(inputs[i]);
+    benchmark::DoNotOptimize(cmd);
+    if (++i == inputs.size()) i = 0;
+  }
+  if (!c.fault_message().empty()) state.SkipWithError(std::string(c.fault_message()).c_str());
+}
+
+void BM_ControllerStep(benchmark::State& state, const std::string& type) {
+  awdsim::Scenario s;
+  if (!FindScenario(type, &s)) {
+    state.SkipWithError(("no scenario file uses controller.type " + type).c_str());
+    return;
+  }
+  auto c = awdsim::MakeController(s.controller);
+  StepLoop(state, *c, Inputs(s.controller));
+}
+
+awdsim::ControllerParams PiParams() {
+  awdsim::Scenario s;
+  FindScenario("pi", &s);
+  return s.controller;
+}
+
+awdsim::PluginParameters PiGiven(const awdsim::ControllerParams& p) {
+  return {{"gain_s_m3", p.gain_s_m3},
+          {"integral_time_s", p.integral_time_s},
+          {"tracking_time_s", p.tracking_time_s},
+          {"stiffness_min_Pa_s_m3", p.stiffness_min_Pa_s_m3},
+          {"stiffness_max_Pa_s_m3", p.stiffness_max_Pa_s_m3},
+          {"initial_stiffness_Pa_s_m3", p.initial_stiffness_Pa_s_m3}};
+}
+
+void BM_ControllerStepAbi(benchmark::State& state) {
+  const awdsim::ControllerParams p = PiParams();
+  auto c = awdsim::MakeBuiltinThroughAbi(p);
+  StepLoop(state, *c, Inputs(p));
+}
+
+void BM_ControllerStepPlugin(benchmark::State& state, const std::string& library) {
+  const awdsim::ControllerParams p = PiParams();
+  auto c = awdsim::LoadPluginController(library, p, PiGiven(p));
+  StepLoop(state, *c, Inputs(p));
+}
+
+// registered at start-up from the registry's list of controller types
+const bool kRegistered = [] {
+  const awdsim::FieldSpec* type = awdsim::FindField("controller.type");
+  for (std::string_view t : type->allowed) {
+    if (t == "plugin" || t == "fmu") continue;  // not built-ins: measured below
+    const std::string name(t);
+    benchmark::RegisterBenchmark(("BM_ControllerStep/" + name).c_str(), [name](
+                                                                            benchmark::State& st) {
+      BM_ControllerStep(st, name);
+    })->Unit(benchmark::kNanosecond);
+  }
+  benchmark::RegisterBenchmark("BM_ControllerStepAbi/pi", BM_ControllerStepAbi)
+      ->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark("BM_ControllerStepPlugin/builtin_pi_so", [](benchmark::State& st) {
+    BM_ControllerStepPlugin(st, AWDSIM_PLUGIN_BUILTIN_PI);
+  })->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark("BM_ControllerStepPlugin/plugin_pi_c", [](benchmark::State& st) {
+    BM_ControllerStepPlugin(st, AWDSIM_PLUGIN_PI);
+  })->Unit(benchmark::kNanosecond);
+  return true;
+}();
+
+}  // namespace
