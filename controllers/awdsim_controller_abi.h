@@ -80,11 +80,12 @@ extern "C" {
 #define AWDSIM_CONTROLLER_EXPORT
 #endif
 
-/** What the ECU knows at a controller sample (awdsim::EcuInputs; thesis ch. 1.2, 3.1). */
+/** What the ECU knows at a controller sample (awdsim::EcuInputs; thesis ch. 1.2, 3.1). The
+ *  fields are the canonical ECU input signals of controllers/ecu_signals.h, named and ordered
+ *  as kEcuInputNames; new signals are only ever appended (with a new ABI version). */
 typedef struct awdsim_ecu_inputs {
   double time_s;                 /**< ECU clock, k·h */
   double pressure_measured_Pa;   /**< calibrated, filtered A/D pressure reading */
-  double pressure_setpoint_Pa;   /**< the set-point stage's request; NaN if the scenario has none */
   double slip_speed_rad_s;       /**< differential speed ω as the ECU estimates it */
   double oil_temperature_degC;   /**< oil temperature sensor */
   double stepper_position_steps; /**< stepper motor position, 0 = needle fully open */
@@ -100,8 +101,10 @@ typedef struct awdsim_ecu_inputs {
   int32_t esp_active;            /**< bus: ESP is intervening, 0 or 1 */
 } awdsim_ecu_inputs;
 
-/** What the controller commands for the next period (awdsim::ValveCommand). The host fills it
- *  with the previous command before each step, so a plugin may write only what changes. */
+/** What the controller commands for the next period (awdsim::ValveCommand; the canonical ECU
+ *  output signals, kEcuOutputNames order). The host passes the previous command in (the
+ *  first step: stiffness 0, set-point NaN, powered, not limited), so a plugin may write only
+ *  what changes. */
 typedef struct awdsim_valve_command {
   double stiffness_cmd_Pa_s_m3; /**< wanted valve stiffness δ, finite */
   double pressure_setpoint_Pa;  /**< the set-point it tracks (for logs); NaN if none */

@@ -12,6 +12,7 @@
 #include "controllers/p_controller.h"
 #include "controllers/pi_controller.h"
 #include "controllers/pi_scheduled_controller.h"
+#include "controllers/plugin_controller.h"
 #include "controllers/setpoint_handover.h"
 #include "controllers/three_point_controller.h"
 
@@ -103,7 +104,10 @@ std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
     return std::make_unique<SetpointHandover>(params, std::move(loop));
   }
   if (loop) return loop;
-  if (params.type == "plugin" || params.type == "fmu") {
+  if (params.type == "plugin") {
+    return LoadPluginController(params.library, params, params.parameters);
+  }
+  if (params.type == "fmu") {
     Refuse("controller.type", "'" + params.type + "' controllers are not available in this build");
   }
   // the loader admits only the types above: anything else is a programming error

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "common/input_error.h"
+#include "controllers/ecu_signals.h"
 
 namespace awdsim {
 namespace {
@@ -43,10 +44,14 @@ std::string ParameterList(const awdsim_controller_plugin& table) {
   return out.empty() ? "none" : out;
 }
 
-void FillInputs(const EcuInputs& in, double setpoint_Pa, awdsim_ecu_inputs* c) {
+// the C struct has the canonical signals of controllers/ecu_signals.h, in order: 12 doubles,
+// then the 3 flags (plugin_controller_test checks names and order field by field)
+static_assert(kEcuInputCount == 15 && kEcuOutputCount == 4,
+              "a new ECU signal needs a field in awdsim_controller_abi.h and a new ABI version");
+
+void FillInputs(const EcuInputs& in, awdsim_ecu_inputs* c) {
   c->time_s = in.time_s;
   c->pressure_measured_Pa = in.pressure_measured_Pa;
-  c->pressure_setpoint_Pa = setpoint_Pa;
   c->slip_speed_rad_s = in.slip_speed_rad_s;
   c->oil_temperature_degC = in.oil_temperature_degC;
   c->stepper_position_steps = in.stepper_position_steps;
@@ -84,10 +89,7 @@ ValveCommand SafeCommand() {
 PluginController::PluginController(const awdsim_controller_plugin* table,
                                    std::shared_ptr<void> library, std::string origin,
                                    const ControllerParams& params, const PluginParameters& given)
-    : table_(table),
-      library_(std::move(library)),
-      origin_(std::move(origin)),
-      setpoint_schedule_(params.pressure_setpoint_schedule) {
+    : table_(table), library_(std::move(library)), origin_(std::move(origin)) {
   const std::string key = "controller.library";
   if (table_ == nullptr) Refuse(key, origin_ + ": the plugin's table is NULL");
   // the version is the one field every ABI version keeps in place: check it before any other
@@ -139,7 +141,7 @@ PluginController::PluginController(const awdsim_controller_plugin* table,
     values.push_back(v);
   }
   std::vector<double> times, setpoints;
-  for (const auto& point : setpoint_schedule_.points) {
+  for (const auto& point : params.pressure_setpoint_schedule.points) {
     times.push_back(point[0]);
     setpoints.push_back(point[1]);
   }
@@ -170,7 +172,7 @@ PluginController::~PluginController() {
 }
 
 void PluginController::Fault(const std::string& what) {
-  fault_ = "plugin '" + name_ + "' (" + origin_ + "): " + what;
+  fault_ = "plugin '" + name_ + "': " + what;
 }
 
 void PluginController::Reset() {
@@ -191,28 +193,27 @@ void PluginController::Reset() {
 ValveCommand PluginController::Step(const EcuInputs& in) {
   if (!fault_.empty()) return SafeCommand();
   awdsim_ecu_inputs c_in;
-  FillInputs(in, setpoint_schedule_.empty() ? NAN : setpoint_schedule_.ValueAt(in.time_s), &c_in);
+  FillInputs(in, &c_in);
   error_[0] = '\0';
   int status = AWDSIM_CONTROLLER_OK;
   try {
     status = table_->step(instance_, &c_in, &out_, error_.data(), error_.size());
   } catch (...) {
-    Fault("step threw a C++ exception across the C ABI at t = " + Text(in.time_s) + " s");
+    Fault("step threw a C++ exception across the C ABI");
     return SafeCommand();
   }
   if (status != AWDSIM_CONTROLLER_OK) {
-    Fault("step returned status " + std::to_string(status) + " at t = " + Text(in.time_s) +
-          " s: " + Message(error_));
+    Fault("step returned status " + std::to_string(status) + ": " + Message(error_));
     return SafeCommand();
   }
   if (!std::isfinite(out_.stiffness_cmd_Pa_s_m3)) {
     Fault("step returned stiffness_cmd_Pa_s_m3 = " + Text(out_.stiffness_cmd_Pa_s_m3) +
-          " at t = " + Text(in.time_s) + " s (must be finite)");
+          " (must be finite)");
     return SafeCommand();
   }
   if (std::isinf(out_.pressure_setpoint_Pa)) {
     Fault("step returned pressure_setpoint_Pa = " + Text(out_.pressure_setpoint_Pa) +
-          " at t = " + Text(in.time_s) + " s (must be finite, or NaN for none)");
+          " (must be finite, or NaN for none)");
     return SafeCommand();
   }
   ValveCommand cmd;

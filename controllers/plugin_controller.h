@@ -6,9 +6,8 @@
 /// built-in's adapter table (controllers/builtin_adapter.h) — so every controller reaches the
 /// co-simulation master through the same Controller interface.
 ///
-/// Per step: the EcuInputs are copied into the C struct (with the set-point
-/// controller.pressure_setpoint_schedule gives at in.time_s, NaN without one), the plugin's step
-/// runs on the previous command, and the C command is copied back. A fault — a non-zero status
+/// Per step: the EcuInputs are copied into the C struct, the plugin's step runs on the previous
+/// command, and the C command is copied back. A fault — a non-zero status
 /// from reset or step, a C++ exception escaping the table, a stiffness command that is NaN or
 /// infinite, an infinite set-point — is latched: fault_message() tells it, the plugin is not
 /// called again, and Step returns the safe command (valve unpowered, the spring opens the
@@ -22,13 +21,14 @@
 #include <utility>
 #include <vector>
 
+#include "common/named_values.h"
 #include "controllers/awdsim_controller_abi.h"
 #include "controllers/controller.h"
 
 namespace awdsim {
 
 /// controller.parameters as the scenario gives them: name and value, in file order.
-using PluginParameters = std::vector<std::pair<std::string, double>>;
+using PluginParameters = NumberMap;
 
 class PluginController final : public Controller {
  public:
@@ -62,7 +62,6 @@ class PluginController final : public Controller {
   std::string origin_;
   std::string name_;
   PluginParameters resolved_;
-  Schedule setpoint_schedule_;
   void* instance_{nullptr};
   awdsim_valve_command out_{};
   std::array<char, AWDSIM_CONTROLLER_ERROR_SIZE> error_{};

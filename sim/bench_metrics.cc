@@ -103,6 +103,7 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
   w.KeyNumber("clutch_torque_final_Nm", m.clutch_torque_final_Nm);
   w.KeyInteger("needle_travel_steps", m.needle_travel_steps);
   w.KeyInteger("valve_saturated_samples", h.valve_saturated_samples);
+  w.KeyInteger("controller_faults", h.controller_faults);
   w.EndObject();
   WriteSolverJson(w, h);
   w.EndObject();

@@ -177,6 +177,7 @@ void BenchSimulation::Run() {
   health_.cvode = solver_->Stats();
   health_.needle_travel_steps = ecu_.valve().stepper().StepsTravelled();
   health_.valve_saturated_samples = ecu_.saturated_samples();
+  health_.controller_faults = static_cast<long>(ecu_.events().size());
 }
 
 }  // namespace awdsim

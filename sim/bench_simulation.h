@@ -33,6 +33,7 @@ struct RunHealth {
   long macro_steps{0};
   long valve_saturated_samples{0};  ///< controller samples whose command the table clamped
   long needle_travel_steps{0};      ///< stepper steps travelled (valve wear, thesis ch. 7.1)
+  long controller_faults{0};        ///< controller faults (events.csv); the valve went safe
 };
 
 class BenchSimulation {
@@ -49,6 +50,8 @@ class BenchSimulation {
 
   const SignalTable& signals() const { return signals_; }
   const RunHealth& health() const { return health_; }
+  /// Controller faults and other events of the run, in time order (events.csv).
+  const std::vector<RunEvent>& events() const { return ecu_.events(); }
   const Scenario& scenario() const { return scenario_; }
 
  private:

@@ -127,6 +127,7 @@ std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m) {
   w.KeyNumber("pressure_peak_Pa", m.pressure_peak_Pa);
   w.KeyInteger("needle_travel_steps", m.needle_travel_steps);
   w.KeyInteger("valve_saturated_samples", h.valve_saturated_samples);
+  w.KeyInteger("controller_faults", h.controller_faults);
   w.EndObject();
   WriteSolverJson(w, h);
   w.EndObject();

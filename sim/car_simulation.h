@@ -50,6 +50,8 @@ class CarSimulation {
 
   const SignalTable& signals() const { return signals_; }
   const RunHealth& health() const { return health_; }
+  /// Controller faults and other events of the run, in time order (events.csv).
+  const std::vector<RunEvent>& events() const { return ecu_.events(); }
   const Scenario& scenario() const { return scenario_; }
   /// The accelerator that holds the start speed (before the first throttle breakpoint).
   double cruise_throttle() const { return cruise_throttle_; }

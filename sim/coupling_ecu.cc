@@ -1,11 +1,33 @@
 #include "sim/coupling_ecu.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include "common/input_error.h"
 
 namespace awdsim {
 namespace {
 
 long Ratio(double period_s, double step_s) { return std::lround(period_s / step_s); }
+
+std::string Text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// the scenario's controller; a refusal that names only the key gets the scenario file too
+// (the plugin loader's errors are found after the file was read)
+std::unique_ptr<Controller> MakeScenarioController(const Scenario& s) {
+  try {
+    return MakeController(s.controller);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty() || s.source_file.empty()) throw;
+    InputLocation where = e.where();
+    where.file = s.source_file;
+    throw InputError(where, e.problem());
+  }
+}
 
 }  // namespace
 
@@ -17,7 +39,17 @@ CouplingEcu::CouplingEcu(const Scenario& s)
       stepper_every_(Ratio(s.coupling.stepper_step_period_s, s.step_s)),
       sensor_(s.coupling),
       valve_(s.coupling),
-      controller_(MakeController(s.controller)) {}
+      controller_(MakeScenarioController(s)),
+      stop_on_fault_(s.controller.on_fault != "continue"),
+      controller_name_("controller " + s.controller.type +
+                       (s.controller.type == "plugin" ? " " + s.controller.library : "")) {
+  // the safe state: stepper unpowered, the spring opens the needle; the command logged is the
+  // fully open valve's stiffness (the valve starts open)
+  safe_command_.stiffness_cmd_Pa_s_m3 = valve_.Stiffness_Pa_s_m3(oil_temperature_degC_);
+  safe_command_.pressure_setpoint_Pa = NAN;
+  safe_command_.valve_powered = false;
+  safe_command_.output_limited = false;
+}
 
 void CouplingEcu::Reset(double pressure_Pa) {
   valve_.Reset();
@@ -26,6 +58,27 @@ void CouplingEcu::Reset(double pressure_Pa) {
   command_ = ValveCommand{};
   saturated_ = false;
   saturated_samples_ = 0;
+  controller_faulted_ = false;
+  events_.clear();
+}
+
+void CouplingEcu::HandleControllerFault(double time_s) {
+  std::string message(controller_->fault_message());
+  if (message.empty() && !std::isfinite(command_.stiffness_cmd_Pa_s_m3)) {
+    message =
+        "stiffness_cmd_Pa_s_m3 = " + Text(command_.stiffness_cmd_Pa_s_m3) + " (must be finite)";
+  }
+  if (message.empty()) return;
+  controller_faulted_ = true;
+  command_ = safe_command_;
+  valve_.Command(command_.stiffness_cmd_Pa_s_m3, oil_temperature_degC_, false);
+  events_.push_back(RunEvent{time_s, controller_name_, message});
+  if (stop_on_fault_) {
+    throw SimulationError(controller_name_ + " fault at t = " + Text(time_s) + " s: " + message +
+                          "; the valve was driven to its safe state (unpowered, needle fully "
+                          "open) and the run stopped (controller.on_fault: stop; 'continue' "
+                          "finishes the run with the valve held open)");
+  }
 }
 
 void CouplingEcu::Step(long k, double pressure_Pa, EcuInputs bus) {
@@ -37,11 +90,16 @@ void CouplingEcu::Step(long k, double pressure_Pa, EcuInputs bus) {
     bus.pressure_measured_Pa = sensor_.Measured_Pa();
     bus.oil_temperature_degC = oil_temperature_degC_;
     bus.stepper_position_steps = valve_.stepper().PositionSteps();
-    command_ = controller_->Step(bus);
+    // after a fault the controller is not called again: the valve stays safe
+    if (!controller_faulted_) {
+      command_ = controller_->Step(bus);
+      HandleControllerFault(bus.time_s);
+    }
     valve_.Command(command_.stiffness_cmd_Pa_s_m3, oil_temperature_degC_, command_.valve_powered);
     // saturated: the controller's limit or the table's clipped what was wanted
-    saturated_ = command_.output_limited ||
-                 valve_.LimitedCommand_Pa_s_m3() != command_.stiffness_cmd_Pa_s_m3;
+    saturated_ =
+        !controller_faulted_ && (command_.output_limited ||
+                                 valve_.LimitedCommand_Pa_s_m3() != command_.stiffness_cmd_Pa_s_m3);
     if (saturated_) ++saturated_samples_;
   }
   // 2. the stepper moves the needle toward the table's target

@@ -5,8 +5,17 @@
 /// sample_time_s on what the ECU sees, and the valve actuator whose stepper moves every
 /// stepper_step_period_s — all on integer macro-step counters (the loader checks that the
 /// periods are multiples of step_s).
+///
+/// Controller faults (a plugin's error status, exception or non-finite command, any
+/// controller's non-finite stiffness command; controllers/plugin_controller.h): the valve goes
+/// to its safe state at once (stepper unpowered, the return spring opens the needle fully), the
+/// fault is logged as a RunEvent, and then either the run stops with SimulationError
+/// (controller.on_fault: stop, the default) or it goes on with the valve held safe and the
+/// controller no longer called (continue).
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "controllers/controller.h"
 #include "coupling/pressure_sensor_chain.h"
@@ -14,6 +23,13 @@
 #include "scenarios/scenario.h"
 
 namespace awdsim {
+
+/// Something that happened during a run, for events.csv (so far: controller faults).
+struct RunEvent {
+  double time_s{0.0};   ///< simulated time of the controller sample
+  std::string source;   ///< who: "controller pi", "controller plugin /abs/path.so"
+  std::string message;  ///< what, one line
+};
 
 class CouplingEcu {
  public:
@@ -24,7 +40,8 @@ class CouplingEcu {
 
   /// Macro step k (t = k·step_s): 1. the A/D samples pressure_Pa; the controller steps on
   /// `bus` (its time, pressure reading and stepper position are filled in here) and commands
-  /// the valve; 2. the stepper moves the needle. Allocates nothing.
+  /// the valve; 2. the stepper moves the needle. Allocates nothing (except to log a fault).
+  /// Throws SimulationError on a controller fault unless controller.on_fault is continue.
   void Step(long k, double pressure_Pa, EcuInputs bus);
 
   /// The valve's actual stiffness δ now, at the oil temperature.
@@ -35,8 +52,15 @@ class CouplingEcu {
   long saturated_samples() const { return saturated_samples_; }
   double measured_Pa() const { return sensor_.Measured_Pa(); }
   const ValveActuator& valve() const { return valve_; }
+  /// The run's events in time order (controller faults).
+  const std::vector<RunEvent>& events() const { return events_; }
+  /// A controller fault put the valve in its safe state for the rest of the run.
+  bool controller_faulted() const { return controller_faulted_; }
 
  private:
+  // a fault of the controller's last step: safe valve, event, stop unless on_fault continue
+  void HandleControllerFault(double time_s);
+
   double step_s_;
   double oil_temperature_degC_;
   long adc_every_, controller_every_, stepper_every_;
@@ -46,6 +70,11 @@ class CouplingEcu {
   ValveCommand command_;
   bool saturated_{false};
   long saturated_samples_{0};
+  bool stop_on_fault_{true};     // controller.on_fault == "stop"
+  std::string controller_name_;  // RunEvent::source
+  ValveCommand safe_command_;    // unpowered, the needle fully open
+  bool controller_faulted_{false};
+  std::vector<RunEvent> events_;
 };
 
 }  // namespace awdsim

@@ -1,5 +1,6 @@
 #include "sim/run_scenario.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,7 +51,39 @@ std::string Summary(const Scenario& s, const RunReport& r, double wall_s) {
   return out;
 }
 
+// the run's events, one line each, for the summary
+std::string EventLines(const std::vector<RunEvent>& events) {
+  std::string out;
+  for (const RunEvent& e : events) {
+    char head[64];
+    std::snprintf(head, sizeof head, "  event at t = %.3f s: ", e.time_s);
+    out.append(head).append(e.source).append(": ").append(e.message).append("\n");
+  }
+  return out;
+}
+
+std::string Quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace
+
+std::string EventsCsv(const std::vector<RunEvent>& events) {
+  std::string out = "time_s,source,message\n";
+  for (const RunEvent& e : events) {
+    char buf[32];
+    const auto end = std::to_chars(buf, buf + sizeof buf, e.time_s).ptr;  // shortest exact
+    out.append(buf, end);
+    // appends only: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string
+    out.append(",").append(Quoted(e.source)).append(",").append(Quoted(e.message)).append("\n");
+  }
+  return out;
+}
 
 std::string TimeseriesCsv(const SignalTable& signals, int decimation) {
   CsvWriter csv(signals.names());
@@ -69,14 +102,17 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
     report.car_metrics = ComputeCarMetrics(car);
     report.metric_list = CarMetricList(report.car_metrics);
     report.health = car.health();
+    report.events = car.events();
     if (files) {
       files->timeseries_csv = TimeseriesCsv(car.signals(), scenario.output.decimation);
       files->metrics_json = CarMetricsJson(car, report.car_metrics);
       files->resolved_yaml = DumpResolvedYaml(scenario);
+      files->events_csv = EventsCsv(report.events);
     }
     report.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    report.summary = CarSummary(car, report.car_metrics, report.wall_time_s);
+    report.summary =
+        CarSummary(car, report.car_metrics, report.wall_time_s) + EventLines(report.events);
     return report;
   }
   BenchSimulation sim(scenario);
@@ -85,14 +121,16 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
   report.metrics = ComputeBenchMetrics(sim);
   report.metric_list = BenchMetricList(report.metrics);
   report.health = sim.health();
+  report.events = sim.events();
   if (files) {
     files->timeseries_csv = TimeseriesCsv(sim.signals(), scenario.output.decimation);
     files->metrics_json = BenchMetricsJson(sim, report.metrics);
     files->resolved_yaml = DumpResolvedYaml(scenario);
+    files->events_csv = EventsCsv(report.events);
   }
   report.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.summary = Summary(scenario, report, report.wall_time_s);
+  report.summary = Summary(scenario, report, report.wall_time_s) + EventLines(report.events);
   return report;
 }
 
@@ -103,9 +141,10 @@ RunReport RunScenario(const Scenario& scenario, const std::string& out_dir) {
   dir.Add("timeseries.csv", std::move(files.timeseries_csv));
   dir.Add("metrics.json", std::move(files.metrics_json));
   dir.Add("scenario.resolved.yaml", std::move(files.resolved_yaml));
+  dir.Add("events.csv", std::move(files.events_csv));
   dir.Commit();
   report.summary +=
-      "  wrote " + out_dir + "/{timeseries.csv,metrics.json,scenario.resolved.yaml}\n";
+      "  wrote " + out_dir + "/{timeseries.csv,metrics.json,scenario.resolved.yaml,events.csv}\n";
   return report;
 }
 

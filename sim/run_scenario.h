@@ -1,10 +1,11 @@
 #pragma once
 /// @file
 /// RunScenario: one whole run as the command line does it: simulate, compute metrics, and
-/// write timeseries.csv, metrics.json and scenario.resolved.yaml into the output folder, all
-/// or nothing (a failed run leaves earlier results untouched).
+/// write timeseries.csv, metrics.json, scenario.resolved.yaml and events.csv into the output
+/// folder, all or nothing (a failed run leaves earlier results untouched).
 
 #include <string>
+#include <vector>
 
 #include "scenarios/scenario.h"
 #include "sim/bench_metrics.h"
@@ -17,6 +18,7 @@ struct RunFiles {
   std::string timeseries_csv;
   std::string metrics_json;
   std::string resolved_yaml;
+  std::string events_csv;  ///< time_s,source,message; the header alone when nothing happened
 };
 
 struct RunReport {
@@ -24,8 +26,9 @@ struct RunReport {
   CarMetrics car_metrics;  ///< kind vehicle
   MetricList metric_list;  ///< the metrics above, flat (sweeps, regression, compare)
   RunHealth health;
-  double wall_time_s{0.0};  ///< simulation + output formatting, not the disk writes
-  std::string summary;      ///< the short human-readable summary the CLI prints
+  std::vector<RunEvent> events;  ///< controller faults (on_fault: continue), in time order
+  double wall_time_s{0.0};       ///< simulation + output formatting, not the disk writes
+  std::string summary;           ///< the short human-readable summary the CLI prints
 };
 
 /// Simulates and formats the three output files in memory (no disk I/O).
@@ -33,6 +36,9 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files);
 
 /// SimulateScenario, then commits the files to out_dir atomically.
 RunReport RunScenario(const Scenario& scenario, const std::string& out_dir);
+
+/// events.csv text: a header line, then one RFC 4180 row per event (text fields quoted).
+std::string EventsCsv(const std::vector<RunEvent>& events);
 
 /// timeseries.csv text of a finished simulation, every decimation-th row.
 std::string TimeseriesCsv(const SignalTable& signals, int decimation);

@@ -9,6 +9,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "common/input_error.h"
 #include "controllers/builtin_adapter.h"
+#include "controllers/ecu_signals.h"
 
 namespace awdsim {
 namespace {
@@ -76,6 +78,110 @@ void ExpectIdentical(Controller& a, Controller& b, int samples = 300) {
 }
 
 PluginParameters PiGiven() { return {{"gain_s_m3", 9.89e5}, {"integral_time_s", 0.1632}}; }
+
+// the C structs carry the canonical ECU signals (controllers/ecu_signals.h): each field named
+// exactly as its signal, in the signal list's order
+#define AWDSIM_FIELD_OF(type, member) \
+  std::pair<std::string_view, std::size_t> { #member, offsetof(type, member) }
+
+template <std::size_t N, std::size_t M>
+void ExpectFieldsAre(const std::array<std::pair<std::string_view, std::size_t>, N>& fields,
+                     const std::array<std::string_view, M>& names) {
+  static_assert(N == M, "one struct field per canonical signal");
+  for (std::size_t i = 0; i < N; ++i) {
+    EXPECT_EQ(fields[i].first, names[i]);
+    if (i > 0) {
+      EXPECT_GT(fields[i].second, fields[i - 1].second) << fields[i].first;
+    }
+  }
+}
+
+TEST(PluginAbi, StructsFollowTheCanonicalSignalList) {
+  ExpectFieldsAre(std::array{AWDSIM_FIELD_OF(awdsim_ecu_inputs, time_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, pressure_measured_Pa),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, slip_speed_rad_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, oil_temperature_degC),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, stepper_position_steps),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, vehicle_speed_m_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, engine_torque_Nm),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, accelerator),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, wheel_speed_fl_rad_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, wheel_speed_fr_rad_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, wheel_speed_rl_rad_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, wheel_speed_rr_rad_s),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, brake_light),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, abs_active),
+                             AWDSIM_FIELD_OF(awdsim_ecu_inputs, esp_active)},
+                  kEcuInputNames);
+  ExpectFieldsAre(std::array{AWDSIM_FIELD_OF(awdsim_valve_command, stiffness_cmd_Pa_s_m3),
+                             AWDSIM_FIELD_OF(awdsim_valve_command, pressure_setpoint_Pa),
+                             AWDSIM_FIELD_OF(awdsim_valve_command, valve_powered),
+                             AWDSIM_FIELD_OF(awdsim_valve_command, output_limited)},
+                  kEcuOutputNames);
+}
+
+// an in-test plugin whose command is one input, chosen by its canonical index (parameter
+// "index"): it shows what the host copied into each field
+struct EchoInstance {
+  std::size_t index;
+};
+void* EchoCreate(const awdsim_controller_config* config, char*, std::size_t) {
+  return new EchoInstance{static_cast<std::size_t>(config->parameter_values[0])};
+}
+int EchoReset(void*, char*, std::size_t) { return AWDSIM_CONTROLLER_OK; }
+int EchoStep(void* instance, const awdsim_ecu_inputs* in, awdsim_valve_command* out, char*,
+             std::size_t) {
+  const double values[] = {in->time_s,
+                           in->pressure_measured_Pa,
+                           in->slip_speed_rad_s,
+                           in->oil_temperature_degC,
+                           in->stepper_position_steps,
+                           in->vehicle_speed_m_s,
+                           in->engine_torque_Nm,
+                           in->accelerator,
+                           in->wheel_speed_fl_rad_s,
+                           in->wheel_speed_fr_rad_s,
+                           in->wheel_speed_rl_rad_s,
+                           in->wheel_speed_rr_rad_s,
+                           static_cast<double>(in->brake_light),
+                           static_cast<double>(in->abs_active),
+                           static_cast<double>(in->esp_active)};
+  out->stiffness_cmd_Pa_s_m3 = values[static_cast<EchoInstance*>(instance)->index];
+  return AWDSIM_CONTROLLER_OK;
+}
+void EchoDestroy(void* instance) { delete static_cast<EchoInstance*>(instance); }
+const awdsim_controller_parameter kEchoParameters[] = {{"index", 0, 0.0, nullptr},
+                                                       {nullptr, 0, 0.0, nullptr}};
+const awdsim_controller_plugin kEcho = {AWDSIM_CONTROLLER_ABI_VERSION,
+                                        "echo",
+                                        kEchoParameters,
+                                        &EchoCreate,
+                                        &EchoReset,
+                                        &EchoStep,
+                                        &EchoDestroy};
+
+TEST(PluginController, EveryInputReachesThePluginInItsField) {
+  EcuInputs in;
+  in.time_s = 1.25;
+  in.pressure_measured_Pa = 2.0e6;
+  in.slip_speed_rad_s = 0.75;
+  in.oil_temperature_degC = 55.0;
+  in.stepper_position_steps = 17.0;
+  in.vehicle_speed_m_s = 13.5;
+  in.engine_torque_Nm = 210.0;
+  in.accelerator = 0.6;
+  in.wheel_speed_rad_s = {40.0, 41.0, 42.0, 43.0};
+  in.brake_light = true;
+  in.abs_active = false;
+  in.esp_active = true;
+  const auto expected = EcuInputValues(in);
+  for (std::size_t i = 0; i < kEcuInputCount; ++i) {
+    SCOPED_TRACE(kEcuInputNames[i]);
+    PluginController echo(&kEcho, nullptr, "test", PiParams(), {{"index", double(i)}});
+    echo.Reset();
+    EXPECT_EQ(echo.Step(in).stiffness_cmd_Pa_s_m3, expected[i]);
+  }
+}
 
 TEST(PluginController, BuiltinsThroughTheAbiMatchTheDirectCallBitForBit) {
   for (const std::string type : {"pi", "p", "three_point", "pi_scheduled"}) {
@@ -204,21 +310,21 @@ void ExpectRunFault(const std::string& library, const std::string& text) {
   SCOPED_TRACE(library);
   auto c = LoadPluginController(library, PiParams(), {});
   c->Reset();
+  std::string first;
   for (const EcuInputs& in : InputSequence(100)) {
     const ValveCommand cmd = c->Step(in);
     if (in.time_s < 0.5 - 1e-9) {  // 1e-9 s: far below the 10 ms sample spacing
       EXPECT_TRUE(c->fault_message().empty()) << c->fault_message();
       EXPECT_EQ(cmd.stiffness_cmd_Pa_s_m3, 1.0e12);
       EXPECT_TRUE(cmd.valve_powered);
-    } else {
-      EXPECT_FALSE(cmd.valve_powered) << "t = " << in.time_s;
-      EXPECT_NE(std::string(c->fault_message()).find(text), std::string::npos)
-          << c->fault_message();
-      // the first fault is kept: its time is the fault time, not a later sample
-      EXPECT_NE(std::string(c->fault_message()).find("t = 0.5"), std::string::npos)
-          << c->fault_message();
+      continue;
     }
+    EXPECT_FALSE(cmd.valve_powered) << "t = " << in.time_s;
+    if (first.empty()) first = c->fault_message();
+    // the first fault is kept, not overwritten by later samples
+    EXPECT_EQ(c->fault_message(), first);
   }
+  EXPECT_NE(first.find(text), std::string::npos) << first;
   // Reset clears the fault (a new run)
   c->Reset();
   EXPECT_TRUE(c->fault_message().empty());
@@ -226,7 +332,7 @@ void ExpectRunFault(const std::string& library, const std::string& text) {
 
 TEST(PluginController, RunFaultsAreLatchedWithTheSafeCommand) {
   ExpectRunFault(AWDSIM_PLUGIN_FAULT_STEP_STATUS,
-                 "step returned status 7 at t = 0.5 s: integrator overflow (test plugin)");
+                 "step returned status 7: integrator overflow (test plugin)");
   ExpectRunFault(AWDSIM_PLUGIN_FAULT_STEP_NAN, "step returned stiffness_cmd_Pa_s_m3 = nan");
   ExpectRunFault(AWDSIM_PLUGIN_FAULT_STEP_INF, "step returned stiffness_cmd_Pa_s_m3 = inf");
   ExpectRunFault(AWDSIM_PLUGIN_FAULT_THROWING, "step threw a C++ exception across the C ABI");

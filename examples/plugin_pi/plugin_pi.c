@@ -8,9 +8,10 @@
  *   v(k) = K*e(k) + I(k)                                 v: desired stiffness
  *   u(k) = clamp(v(k), delta_min, delta_max)             u: command sent to the valve
  *
- * I(-1) = initial_stiffness_Pa_s_m3 (delta_min if NaN). r is the host's set-point input
- * (controller.pressure_setpoint_schedule). Build it as a shared library against the one
- * header controllers/awdsim_controller_abi.h; see README.md beside this file.
+ * I(-1) = initial_stiffness_Pa_s_m3 (delta_min if NaN). r(t) is the scenario's
+ * controller.pressure_setpoint_schedule, which create receives, held from each breakpoint on.
+ * Build it as a shared library against the one header controllers/awdsim_controller_abi.h;
+ * see README.md beside this file.
  */
 #include <math.h>
 #include <stdio.h>
@@ -34,16 +35,26 @@ static const awdsim_controller_parameter kParameters[] = {
 
 /* everything of one run lives here: no globals, so instances may run in parallel threads */
 typedef struct pi_instance {
-  double h_s;      /* controller period */
-  double gain;     /* K */
-  double ti_s;     /* Ti */
-  double tt_s;     /* Tt */
-  double min, max; /* command limits */
-  double initial;  /* I(-1) */
-  double integral; /* I, in stiffness units */
-  double last_v;   /* v(k-1) */
-  double last_u;   /* u(k-1) */
+  double h_s;          /* controller period */
+  double gain;         /* K */
+  double ti_s;         /* Ti */
+  double tt_s;         /* Tt */
+  double min, max;     /* command limits */
+  double initial;      /* I(-1) */
+  double integral;     /* I, in stiffness units */
+  double last_v;       /* v(k-1) */
+  double last_u;       /* u(k-1) */
+  size_t points;       /* set-point breakpoints, >= 1 */
+  double* time_s;      /* their times, strictly increasing (in the same allocation) */
+  double* setpoint_Pa; /* the value held from each on */
 } pi_instance;
+
+/* r(t): the value of the last breakpoint with time <= t; before the first, the first value */
+static double setpoint_at(const pi_instance* pi, double t_s) {
+  size_t i = 0;
+  while (i + 1 < pi->points && pi->time_s[i + 1] <= t_s) ++i;
+  return pi->setpoint_Pa[i];
+}
 
 static void* pi_create(const awdsim_controller_config* config, char* error, size_t error_size) {
   double value[kParameterCount];
@@ -74,7 +85,12 @@ static void* pi_create(const awdsim_controller_config* config, char* error, size
              value[kMin], value[kMax]);
     return NULL;
   }
-  pi = (pi_instance*)calloc(1, sizeof *pi);
+  if (config->setpoint_point_count == 0) {
+    snprintf(error, error_size, "needs a set-point: give controller.pressure_setpoint_schedule");
+    return NULL;
+  }
+  /* one allocation: the instance, then the breakpoint times and values */
+  pi = (pi_instance*)calloc(1, sizeof *pi + 2 * config->setpoint_point_count * sizeof(double));
   if (pi == NULL) {
     snprintf(error, error_size, "out of memory");
     return NULL;
@@ -86,6 +102,13 @@ static void* pi_create(const awdsim_controller_config* config, char* error, size
   pi->min = value[kMin];
   pi->max = value[kMax];
   pi->initial = isnan(value[kInitial]) ? value[kMin] : value[kInitial];
+  pi->points = config->setpoint_point_count;
+  pi->time_s = (double*)(pi + 1);
+  pi->setpoint_Pa = pi->time_s + pi->points;
+  for (i = 0; i < pi->points; ++i) {
+    pi->time_s[i] = config->setpoint_time_s[i];
+    pi->setpoint_Pa[i] = config->setpoint_Pa[i];
+  }
   return pi;
 }
 
@@ -104,13 +127,10 @@ static int pi_step(void* instance, const awdsim_ecu_inputs* in, awdsim_valve_com
                    char* error, size_t error_size) {
   pi_instance* pi = (pi_instance*)instance;
   const double h = pi->h_s;
-  const double r = in->pressure_setpoint_Pa;
+  const double r = setpoint_at(pi, in->time_s);
   double e, v, u;
-  if (isnan(r)) {
-    snprintf(error, error_size,
-             "no pressure set-point (give controller.pressure_setpoint_schedule)");
-    return AWDSIM_CONTROLLER_ERROR;
-  }
+  (void)error;
+  (void)error_size;
   e = r - in->pressure_measured_Pa;
   /* integral with the current error (thesis: the sum runs to i = k) and tracking to k - 1 */
   pi->integral += pi->gain * h / pi->ti_s * e + h / pi->tt_s * (pi->last_u - pi->last_v);
