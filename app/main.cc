@@ -52,7 +52,8 @@ constexpr const char* kFooter =
     "  awdsim plot out/bench_pi_10rpm   # the thesis's figures of a run, as PNG\n"
     "  awdsim tyre tyres/data/TNO_car205_60R15.tir --fz-N 2000,4000,6000 --kappa=-0.2:0.2:41\n"
     "\nExit codes: 0 success, 2 bad input (the message names file, line, column and key),\n"
-    "1 simulation failure (solver or non-finite state; nothing is written).\n";
+    "1 simulation failure (solver, non-finite state, or a controller fault with\n"
+    "controller.on_fault: stop; nothing is written).\n";
 
 // the plot script's path is fixed at build time; AWDSIM_PLOT_SCRIPT and AWDSIM_PYTHON override
 int RunPlotScript(const std::string& run_dir, const std::string& out) {
@@ -119,9 +120,10 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run one scenario and write timeseries.csv, metrics.json and scenario.resolved.yaml\n"
-      "into --out (default out/<scenario name>/), then print a short summary. The files are\n"
-      "written only if the whole run succeeds; earlier results are never half-overwritten.");
+      "Run one scenario and write timeseries.csv, metrics.json, scenario.resolved.yaml and\n"
+      "events.csv (controller faults) into --out (default out/<scenario name>/), then print\n"
+      "a short summary. The files are written only if the whole run succeeds; earlier\n"
+      "results are never half-overwritten.");
   run->add_option("SCENARIO", scenario_path, "scenario file (.yaml)")->required();
   run->add_option("--out", out_dir, "output folder (default: out/<name>/)");
   run->add_option("--set", overrides,
