@@ -258,3 +258,42 @@ TEST(PluginCli, HealthyPluginRunLogsNoEvents) {
 }
 
 }  // namespace
+
+// the car's master uses the same ECU stage: a plugin drives the car's valve, set through --set
+// (controller.parameters.NAME=VALUE sets one parameter), and its fault is handled the same way
+TEST(PluginCli, CarRunTakesAPluginAndHandlesItsFault) {
+  const fs::path dir = TempDir("car");
+  const std::string car = Src("scenarios/vehicle/launch_tarmac_2nd_30kmh.yaml");
+  const std::string plugin = " --set controller.type=plugin --set controller.library=";
+  Result r = Awdsim("run " + car + " --out " + (dir / "stop").string() + plugin +
+                    AWDSIM_PLUGIN_FAULT_STEP_STATUS);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("fault at t = 0.5 s"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "stop"));
+  r = Awdsim(
+      "run " + car + " --out " + (dir / "continue").string() + plugin +
+      AWDSIM_PLUGIN_FAULT_STEP_STATUS +
+      " --set controller.on_fault=continue --set controller.parameters.stiffness_Pa_s_m3=2e12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string events = ReadFile(dir / "continue" / "events.csv");
+  EXPECT_EQ(events.rfind("time_s,source,message\n0.5,", 0), 0u) << events;
+  EXPECT_NE(events.find("step returned status 7"), std::string::npos) << events;
+  EXPECT_NE(ReadFile(dir / "continue" / "metrics.json").find("\"controller_faults\": 1"),
+            std::string::npos);
+  // the parameter reached the plugin: its constant command before the fault, the open valve's
+  // after it
+  const std::string ts = ReadFile(dir / "continue" / "timeseries.csv");
+  const std::vector<double> t = Column(ts, "time_s"), cmd = Column(ts, "stiffness_cmd_Pa_s_m3");
+  ASSERT_EQ(t.size(), cmd.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    // from the second controller sample (10 ms) on, whatever the order of the first log row
+    // and the first sample
+    if (t[i] >= 0.01 && t[i] < 0.5) {
+      ASSERT_EQ(cmd[i], 2e12) << "t = " << t[i];
+    }
+    if (t[i] >= 0.5) {
+      ASSERT_LT(cmd[i], 2e12) << "t = " << t[i];
+    }
+  }
+  fs::remove_all(dir);
+}
