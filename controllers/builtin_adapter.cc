@@ -248,6 +248,12 @@ std::unique_ptr<Controller> MakeBuiltinThroughAbi(const ControllerParams& params
     throw InputError(where, "'" + params.type + "' is not offered through the plugin ABI");
   }
   const ControllerParams defaults;
+  if (params.setpoint_source != defaults.setpoint_source) {
+    InputLocation where;
+    where.key = "controller.setpoint_source";
+    throw InputError(where, "the plugin ABI passes the set-point schedule only: '" +
+                                params.setpoint_source + "' is not offered through it");
+  }
   if (params.type == "pi_scheduled" &&
       (params.schedule_slip_speeds_rad_s != defaults.schedule_slip_speeds_rad_s ||
        params.schedule_stiffnesses_Pa_s_m3 != defaults.schedule_stiffnesses_Pa_s_m3)) {

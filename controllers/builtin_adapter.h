@@ -9,9 +9,11 @@
 /// ControllerParams members (gain_s_m3, integral_time_s, ...), with the ControllerParams
 /// defaults (no default where the member's default is NaN and the key is required; a NaN default
 /// where NaN means "unset", initial_stiffness_Pa_s_m3). The set-point schedule comes from the
-/// config's setpoint arrays, h from config.sample_time_s. Offered: pi, p, three_point,
+/// config's setpoint arrays, h from config.sample_time_s (setpoint_source schedule: the car's
+/// torque-share set-point and its hand-over are not offered). Offered: pi, p, three_point,
 /// pi_scheduled (its interval boundary lists keep their defaults: the ABI passes numbers only).
-/// open_loop is not: its stiffness schedule is not an ECU input.
+/// Not offered: open_loop (its stiffness schedule is not an ECU input) and existing (its
+/// ecu_torque_ratio comes from the car master, not from parameters).
 ///
 /// The same tables are what a shared library built from a built-in exports
 /// (examples/plugin_builtin_pi/), so a built-in can run in-process through the ABI
@@ -30,8 +32,9 @@ namespace awdsim {
 const awdsim_controller_plugin* BuiltinPluginTable(std::string_view type);
 
 /// params' built-in controller driven through its ABI table by a PluginController (the
-/// in-process ABI path). Throws InputError (key controller.type) for a type not offered, and
-/// for pi_scheduled boundary lists other than the defaults (the ABI cannot pass them).
+/// in-process ABI path). Throws InputError (key controller.type) for a type not offered, for
+/// a setpoint_source other than schedule, and for pi_scheduled boundary lists other than the
+/// defaults (the ABI cannot pass them).
 std::unique_ptr<Controller> MakeBuiltinThroughAbi(const ControllerParams& params);
 
 }  // namespace awdsim

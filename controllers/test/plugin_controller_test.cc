@@ -193,10 +193,14 @@ TEST(PluginController, BuiltinsThroughTheAbiMatchTheDirectCallBitForBit) {
   }
 }
 
-TEST(PluginController, OpenLoopIsNotOfferedThroughTheAbi) {
+TEST(PluginController, WhatTheAbiCannotCarryIsRefused) {
   ControllerParams p;
   EXPECT_EQ(BuiltinPluginTable("open_loop"), nullptr);
+  EXPECT_EQ(BuiltinPluginTable("existing"), nullptr);
   EXPECT_THROW(MakeBuiltinThroughAbi(p), InputError);
+  ControllerParams car = PiParams();
+  car.setpoint_source = "torque_share";
+  EXPECT_THROW(MakeBuiltinThroughAbi(car), InputError);
 }
 
 TEST(PluginController, DlopenedBuiltinPiMatchesTheBuiltinBitForBit) {
