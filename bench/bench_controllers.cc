@@ -15,7 +15,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -92,7 +95,18 @@ void BM_ControllerStep(benchmark::State& state, const std::string& type) {
     state.SkipWithError(("no scenario file uses controller.type " + type).c_str());
     return;
   }
-  auto c = awdsim::MakeController(s.controller);
+  // what the car master tells the ECU beyond the bus (sim/car_simulation.cc): the torque ratio
+  if (s.kind == "vehicle" && std::isnan(s.controller.ecu_torque_ratio)) {
+    s.controller.ecu_torque_ratio =
+        s.driveline.FrontOverallRatio() / s.driveline.RearFinalDriveRatio();
+  }
+  std::unique_ptr<awdsim::Controller> c;
+  try {
+    c = awdsim::MakeController(s.controller);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
   StepLoop(state, *c, Inputs(s.controller));
 }
 
