@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "app/design_command.h"
+#include "app/merge_command.h"
+#include "app/sweep_command.h"
 #include "common/input_error.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
@@ -187,6 +189,8 @@ int main(int argc, char** argv) {
   design->add_option("--out", design_options.out_dir, "folder for schedule.csv and poles.csv");
   design->add_option("--set", design_options.overrides, "override a scenario key; repeatable")
       ->allow_extra_args(false);
+  awdsim::SweepCommand sweep(app);
+  awdsim::MergeCommand merge(app);
 
   try {
     app.parse(argc, argv);
@@ -200,6 +204,8 @@ int main(int argc, char** argv) {
       std::fputs(awdsim::DescribeKeys().c_str(), stdout);
       return kExitOk;
     }
+    if (sweep.parsed()) return sweep.Run();
+    if (merge.parsed()) return merge.Run();
     if (plot->parsed()) return RunPlotScript(run_dir, plot_out);
     if (design->parsed()) {
       awdsim::RunDesignCommand(design_options);

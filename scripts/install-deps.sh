@@ -8,6 +8,7 @@ packages=(
   libode-dev libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib  # awdsim plot (Debian's, for /usr/bin/python3)
+  parallel            # GNU parallel: the sweep test runs shards with it (README, Sweeps)
 )
 # CI also checks formatting and builds the libFuzzer target with clang
 if [[ "${AWDSIM_CI_TOOLS:-0}" == 1 ]]; then
