@@ -8,6 +8,7 @@ packages=(
   libode-dev libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib  # awdsim plot (Debian's, for /usr/bin/python3)
+  time                # /usr/bin/time -v: peak memory in bench/sweep_throughput.sh
   parallel            # GNU parallel: the sweep test runs shards with it (README, Sweeps)
 )
 # CI also checks formatting and builds the libFuzzer target with clang

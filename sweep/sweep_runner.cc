@@ -34,7 +34,7 @@ constexpr int kBarWidth = 24;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-std::string Clock_hms(double s) {
+std::string ClockText(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const auto total = static_cast<long long>(std::llround(s));
   char buf[32];
@@ -80,7 +80,7 @@ class Progress {
         shard_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(shard_) : 100.0;
     char stats[160];
     std::snprintf(stats, sizeof stats, "%zu/%zu cases (%.0f %%), %.2f cases/s, %s left%s", done,
-                  shard_, pct, rate, final ? "0:00" : Clock_hms(left).c_str(),
+                  shard_, pct, rate, final ? "0:00" : ClockText(left).c_str(),
                   bad ? (", " + std::to_string(bad) + " failed").c_str() : "");
     if (mode_ == ProgressMode::kBar) {
       const int filled = static_cast<int>(kBarWidth * pct / 100.0);
