@@ -8,7 +8,7 @@
 # 2. peak RSS (/usr/bin/time -v) of a sweep of N and of 4N cases: memory flat in the cases;
 # 3. the tables of the --jobs 1 and --jobs 2 runs, and of a run SIGKILLed twice and resumed,
 #    compared byte for byte (cmp).
-# Default: a 32-case bench sweep (PI gain x integral time, ~15 ms a case) and N = 32 bench
+# Default: a 32-case bench sweep (PI gain x integral time, ~15 ms a case) and N = 128 bench
 # cases. --car: the 216-case car sweep sweeps/car_controllers_mu_d.yaml (~0.2 s a case,
 # a few minutes) for 1 and 3.
 set -euo pipefail
@@ -81,7 +81,7 @@ kill_after_rows "$work/killed" 12
 cmp "$work/j1_1/results.csv" "$work/killed/results.csv" && echo "killed + resumed == jobs 1: identical"
 
 echo "# peak memory, N and 4N bench cases (--jobs 2)"
-n_gain=8
+n_gain=32
 for scale in 1 4; do
   f=$work/mem_$scale.yaml
   bench_spec "$f" $((n_gain * scale))
