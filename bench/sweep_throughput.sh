@@ -8,9 +8,9 @@
 # 2. peak RSS (/usr/bin/time -v) of a sweep of N and of 4N cases: memory flat in the cases;
 # 3. the tables of the --jobs 1 and --jobs 2 runs, and of a run SIGKILLed twice and resumed,
 #    compared byte for byte (cmp).
-# Default: a 32-case bench sweep (PI gain x integral time, ~15 ms a case) and N = 128 bench
-# cases. --car: the issue's 216-case car sweep sweeps/car_controllers_mu_d.yaml (~0.2 s a case,
-# a few minutes) for 1 and 3.
+# Default: a 32-case bench sweep (PI gain x integral time, ~10 ms of CPU a case) for 1 and 3.
+# --car: the issue's 216-case car sweep sweeps/car_controllers_mu_d.yaml (~0.1 s of CPU a
+# case, a few minutes) for 1 and 3. Memory (2) always uses N = 128 bench cases.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)

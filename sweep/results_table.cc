@@ -315,9 +315,12 @@ void WriteLinesAtomic(const std::string& path, const std::string& first,
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) FailOutput("cannot create", tmp);
   try {
-    std::string buffer = first;
+    // written in chunks of this size: memory stays flat however long the table is
+    constexpr std::size_t kFlushBytes = 64 * 1024;
+    std::string buffer;
+    buffer.reserve(kFlushBytes + first.size());
+    buffer = first;
     std::string line;
-    constexpr std::size_t kFlushBytes = 1 << 20;
     while (next(line)) {
       buffer += line;
       buffer += '\n';

@@ -1,6 +1,6 @@
 # The car's launch (thesis 6.4.2 procedure 1: full throttle from 30 km/h in 2nd gear at
 # 0.5 s) over controller x road friction x design d x tyre slip stiffness:
-# 2 x 6 x 6 x 3 = 216 cases of 4 s each (about 0.2 s of wall time a case on one core).
+# 2 x 6 x 6 x 3 = 216 cases of 4 s each (about 0.1 s of CPU time a case, bench/README.md).
 #   awdsim sweep sweeps/car_controllers_mu_d.yaml --jobs 2
 # The controllers that run today: open_loop (the base's stiffness command, open at cruise and
 # the table's maximum at the throttle step, a stand-in for the car's `existing` control; d
