@@ -20,8 +20,8 @@ SweepCommand::SweepCommand(CLI::App& app) {
       "metric, status ok|failed|invalid, message), appended and fsync'd as cases finish and\n"
       "sorted by case at the end; a failing case is recorded and the sweep goes on. Killed at\n"
       "any moment, --resume finishes it with the same table. Exit 0 when every case has its\n"
-      "row (failed ones too), 2 on bad input, 1 if results cannot be written. docs/SWEEPS.md\n"
-      "has the spec format.");
+      "row (failed ones too), 2 on bad input or if the results cannot be written.\n"
+      "docs/SWEEPS.md has the spec format.");
   command_->add_option("SWEEP", spec_path_, "sweep spec file (.yaml)")->required();
   command_->add_option("--out", out_dir_,
                        "output folder (default: out/<sweep file name>, with --shard "
