@@ -1,6 +1,8 @@
-# awdsim_metrics: step-response and integral metrics of logged signals (pure functions).
-awdsim_library(awdsim_metrics SOURCES step_response.cc DEPS awdsim_common)
+# awdsim_metrics: step-response, integral and signal metrics of logged signals (pure functions),
+# and the catalogue of metric names a scenario may select.
+awdsim_library(awdsim_metrics SOURCES step_response.cc signal_metrics.cc metric_catalog.cc DEPS awdsim_common)
 
 if(AWDSIM_BUILD_TESTS)
-  awdsim_test(metrics_test SOURCES test/step_response_test.cc DEPS awdsim_metrics)
+  awdsim_test(metrics_test SOURCES test/step_response_test.cc test/signal_metrics_test.cc
+    DEPS awdsim_metrics)
 endif()

@@ -7,45 +7,16 @@
 #include <cstdlib>
 #include <limits>
 
+#include "metrics/polyline.h"
+
 namespace awdsim {
 namespace {
 
+using metrics_detail::ForEachSegmentIn;
+using metrics_detail::Require;
+using metrics_detail::RequireSamples;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// programming errors abort in every build type (CONVENTIONS: "programming errors abort")
-void Require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "awdsim metrics: precondition violated: %s\n", what);
-  std::abort();
-}
-
-void RequireSamples(std::span<const double> t, std::span<const double> y) {
-  Require(t.size() == y.size(), "t and y have the same length");
-  Require(std::is_sorted(t.begin(), t.end()), "t is non-decreasing");
-}
-
-// calls fn(t0, y0, t1, y1) for every piece of the polyline (t, y) inside [a, b], in order,
-// the pieces cut at a and b by linear interpolation; zero-length pieces are skipped
-template <typename Fn>
-void ForEachSegmentIn(std::span<const double> t, std::span<const double> y, double a, double b,
-                      Fn&& fn) {
-  if (t.size() < 2 || !(a < b)) return;
-  // first segment that can reach past a: the one starting at the last sample <= a
-  auto first = std::upper_bound(t.begin(), t.end(), a);
-  std::size_t i = first == t.begin() ? 0 : static_cast<std::size_t>(first - t.begin()) - 1;
-  for (; i + 1 < t.size() && t[i] < b; ++i) {
-    const double ta = t[i];
-    const double tb = t[i + 1];
-    if (!(tb > ta)) continue;
-    const double t0 = std::max(ta, a);
-    const double t1 = std::min(tb, b);
-    if (!(t1 > t0)) continue;
-    const double slope = (y[i + 1] - y[i]) / (tb - ta);
-    const double y0 = t0 == ta ? y[i] : y[i] + slope * (t0 - ta);
-    const double y1 = t1 == tb ? y[i + 1] : y[i] + slope * (t1 - ta);
-    fn(t0, y0, t1, y1);
-  }
-}
 
 // time of the first crossing of progress >= level in the window [i0, n); v is the progress
 // s·(y − y_init) of sample i; NaN if never reached

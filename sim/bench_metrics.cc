@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "metrics/signal_metrics.h"
 #include "output/json_writer.h"
+#include "sim/metric_list.h"
 
 namespace awdsim {
 
@@ -20,6 +22,7 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim) {
   options.settle_band = s.output.settle_band;
 
   BenchMetrics m;
+  std::vector<double> error;  // e = target − p over one step's window
   const std::size_t last = table.rows() - 1;
   auto row_at = [&](double time_s) {
     return std::min(last, static_cast<std::size_t>(std::lround(time_s / s.step_s)));
@@ -38,6 +41,9 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim) {
     const double y_final = FinalValue(tw, pw, t_begin, t_end, s.output.final_window_fraction);
     const double target = table.At(r_begin, setpoint_col);
     step.response = AnalyseStep(tw, pw, t_begin, y_init, y_final, target, options);
+    error.resize(tw.size());
+    for (std::size_t k = 0; k < tw.size(); ++k) error[k] = target - pw[k];
+    step.errors = ComputeIntegralErrors(tw, error, t_begin, t_end);
     // the command in force over the end of the window is the one logged one row before it
     const std::size_t r_probe = r_end > r_begin ? r_end - 1 : r_end;
     step.stiffness_saturated = table.At(r_probe, saturated_col) != 0.0;
@@ -47,6 +53,9 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim) {
   m.pressure_max_final_Pa = table.At(last, table.Index("pressure_max_Pa"));
   m.clutch_torque_final_Nm = table.At(last, table.Index("clutch_torque_Nm"));
   m.needle_travel_steps = sim.health().needle_travel_steps;
+  m.clutch_energy_J =
+      ClutchEnergy(t, table.Column(table.Index("clutch_torque_Nm")),
+                   table.Column(table.Index("slip_speed_rad_s")), t.front(), t.back());
   return m;
 }
 
@@ -63,7 +72,8 @@ void WriteSolverJson(JsonWriter& w, const RunHealth& h) {
   w.EndObject();
 }
 
-std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) {
+std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m,
+                             const MetricList& list) {
   const Scenario& s = sim.scenario();
   const RunHealth& h = sim.health();
   JsonWriter w;
@@ -91,6 +101,9 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
     w.KeyNumber("peak_Pa", r.peak);
     w.KeyNumber("peak_time_s", r.peak_time_s);
     w.KeyNumber("steady_state_error_Pa", r.steady_state_error);
+    w.KeyNumber("iae_Pa_s", st.errors.iae);
+    w.KeyNumber("ise_Pa2_s", st.errors.ise);
+    w.KeyNumber("itae_Pa_s2", st.errors.itae);
     w.Key("stiffness_saturated");
     w.Bool(st.stiffness_saturated);
     w.EndObject();
@@ -102,10 +115,12 @@ std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& m) 
   w.KeyNumber("pressure_max_final_Pa", m.pressure_max_final_Pa);
   w.KeyNumber("clutch_torque_final_Nm", m.clutch_torque_final_Nm);
   w.KeyInteger("needle_travel_steps", m.needle_travel_steps);
+  w.KeyNumber("clutch_energy_J", m.clutch_energy_J);
   w.KeyInteger("valve_saturated_samples", h.valve_saturated_samples);
   w.KeyInteger("controller_faults", h.controller_faults);
   w.EndObject();
   WriteSolverJson(w, h);
+  WriteMetricListJson(w, list);
   w.EndObject();
   return w.str();
 }

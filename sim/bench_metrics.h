@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_catalog.h"
 #include "metrics/step_response.h"
 #include "output/json_writer.h"
 #include "sim/bench_simulation.h"
@@ -16,6 +17,7 @@ namespace awdsim {
 struct BenchStepMetrics {
   int index{0};
   StepResponse response;  ///< t_step_s, y_init, y_final, target, rise/settle/overshoot/...
+  IntegralErrors errors;  ///< IAE, ISE, ITAE of e = target − p over the step's window
   bool stiffness_saturated{false};  ///< a controller or table limit clipped the command at the end
 };
 
@@ -25,6 +27,7 @@ struct BenchMetrics {
   double pressure_max_final_Pa{0.0};
   double clutch_torque_final_Nm{0.0};
   long needle_travel_steps{0};
+  double clutch_energy_J{0.0};  ///< ∫ |T·ω| dt over the run (metrics/signal_metrics.h)
 };
 
 BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim);
@@ -32,7 +35,9 @@ BenchMetrics ComputeBenchMetrics(const BenchSimulation& sim);
 /// The "solver" object of metrics.json: the run's CVODE and macro-step counters.
 void WriteSolverJson(JsonWriter& w, const RunHealth& health);
 
-/// metrics.json text (deterministic: no wall-clock values).
-std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& metrics);
+/// metrics.json text (deterministic: no wall-clock values); `list` is the run's selected
+/// metrics (sim/metric_list.h), written flat as the "metrics" object.
+std::string BenchMetricsJson(const BenchSimulation& sim, const BenchMetrics& metrics,
+                             const MetricList& list);
 
 }  // namespace awdsim

@@ -6,21 +6,17 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coupling/needle_valve.h"
+#include "metrics/signal_metrics.h"
 #include "metrics/step_response.h"
 #include "output/json_writer.h"
+#include "sim/metric_list.h"
 
 namespace awdsim {
 namespace {
 
-// y at time tq by linear interpolation; NaN outside the samples
-double At(const std::vector<double>& t, const std::vector<double>& y, double tq) {
-  if (t.empty() || tq < t.front() || tq > t.back()) return NAN;
-  const auto it = std::lower_bound(t.begin(), t.end(), tq);
-  const std::size_t i = static_cast<std::size_t>(it - t.begin());
-  if (i == 0) return y[0];
-  const double w = (tq - t[i - 1]) / (t[i] - t[i - 1]);
-  return y[i - 1] + w * (y[i] - y[i - 1]);
-}
+// the rear torque has built up when it first reaches this fraction of its final level
+constexpr double kBuildUpFraction = 0.9;
 
 const char* DrivelineCouplingName(CouplingType type) {
   switch (type) {
@@ -36,17 +32,6 @@ const char* DrivelineCouplingName(CouplingType type) {
   return "?";
 }
 
-// ∫ y dt over [t_begin, t_end] by the trapezoid rule on the samples inside (signed)
-double Integral(const std::vector<double>& t, const std::vector<double>& y, double t_begin,
-                double t_end) {
-  double sum = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) {
-    if (t[i - 1] < t_begin || t[i] > t_end) continue;
-    sum += 0.5 * (y[i] + y[i - 1]) * (t[i] - t[i - 1]);
-  }
-  return sum;
-}
-
 }  // namespace
 
 CarMetrics ComputeCarMetrics(const CarSimulation& sim) {
@@ -57,7 +42,6 @@ CarMetrics ComputeCarMetrics(const CarSimulation& sim) {
   const std::vector<double> tf = tab.Column(tab.Index("front_axle_torque_Nm"));
   const std::vector<double> tr = tab.Column(tab.Index("rear_axle_torque_Nm"));
   const std::vector<double> p = tab.Column(tab.Index("pressure_Pa"));
-  const std::size_t kfl = tab.Index("slip_ratio_fl"), kfr = tab.Index("slip_ratio_fr");
 
   CarMetrics m;
   const Schedule& throttle = s.driver.throttle_schedule;
@@ -65,29 +49,20 @@ CarMetrics ComputeCarMetrics(const CarSimulation& sim) {
   const double t0 = m.launch_time_s;
   const double t_end = t.back();
 
-  std::vector<double> total(tf.size());
-  for (std::size_t i = 0; i < tf.size(); ++i) total[i] = tf[i] + tr[i];
-  const double rear_impulse = Integral(t, tr, t0, t_end);
-  const double total_impulse = Integral(t, total, t0, t_end);
-  if (total_impulse != 0.0) m.rear_torque_share = rear_impulse / total_impulse;
+  m.rear_torque_share = ImpulseShare(t, tr, tf, t0, t_end);
   m.rear_torque_final_Nm = FinalValue(t, tr, t0, t_end, s.output.final_window_fraction);
-  const double level = 0.9 * m.rear_torque_final_Nm;
-  for (std::size_t i = 1; i < t.size(); ++i) {
-    if (t[i] < t0) continue;
-    if (tr[i] >= level && m.rear_torque_final_Nm > 0.0) {
-      const double w = tr[i] == tr[i - 1] ? 1.0 : (level - tr[i - 1]) / (tr[i] - tr[i - 1]);
-      m.rear_torque_build_up_time_s = std::max(0.0, t[i - 1] + w * (t[i] - t[i - 1]) - t0);
-      break;
-    }
+  if (m.rear_torque_final_Nm > 0.0) {
+    m.rear_torque_build_up_time_s =
+        FirstTimeAtOrAbove(t, tr, t0, kBuildUpFraction * m.rear_torque_final_Nm) - t0;
   }
-  double peak = 0.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < t0) continue;
-    peak = std::max({peak, std::abs(tab.At(i, kfl)), std::abs(tab.At(i, kfr))});
-  }
-  m.peak_front_slip_ratio = peak;
-  m.speed_gain_1s_m_s = At(t, v, t0 + 1.0) - At(t, v, t0);
-  m.speed_gain_3s_m_s = At(t, v, t0 + 3.0) - At(t, v, t0);
+  const std::vector<double> kappa_fl = tab.Column(tab.Index("slip_ratio_fl"));
+  const std::vector<double> kappa_fr = tab.Column(tab.Index("slip_ratio_fr"));
+  m.peak_front_slip_ratio =
+      std::max(PeakAbs(t, kappa_fl, t0, t_end), PeakAbs(t, kappa_fr, t0, t_end));
+  m.front_slip_integral_s = 0.5 * (ComputeIntegralErrors(t, kappa_fl, t0, t_end).iae +
+                                   ComputeIntegralErrors(t, kappa_fr, t0, t_end).iae);
+  m.speed_gain_1s_m_s = ValueAt(t, v, t0 + 1.0) - ValueAt(t, v, t0);
+  m.speed_gain_3s_m_s = ValueAt(t, v, t0 + 3.0) - ValueAt(t, v, t0);
   m.pressure_final_Pa = p.back();
   m.pressure_peak_Pa = *std::max_element(p.begin(), p.end());
   const std::size_t last = tab.rows() - 1;
@@ -97,10 +72,22 @@ CarMetrics ComputeCarMetrics(const CarSimulation& sim) {
                              tab.At(last, tab.Index("wheel_speed_rr_rad_s")));
   m.front_rear_speed_ratio_final = front / rear;
   m.needle_travel_steps = sim.health().needle_travel_steps;
+  const std::vector<double> torque = tab.Column(tab.Index("coupling_torque_Nm"));
+  m.clutch_energy_J =
+      ClutchEnergy(t, torque, tab.Column(tab.Index("slip_speed_rad_s")), t.front(), t_end);
+  // the trigger: brake light or ABS, whichever comes on first
+  const std::vector<double> brake = tab.Column(tab.Index("brake_light"));
+  const std::vector<double> abs = tab.Column(tab.Index("abs_active"));
+  std::vector<double> trigger(brake.size());
+  for (std::size_t i = 0; i < brake.size(); ++i) trigger[i] = std::max(brake[i], abs[i]);
+  const double open_stiffness_Pa_s_m3 =
+      NeedleValve(s.coupling).Stiffness_Pa_s_m3(0.0, s.coupling.oil_temperature_degC);
+  m.coupling_open_time_s = CouplingOpenTime(t, trigger, tab.Column(tab.Index("stiffness_Pa_s_m3")),
+                                            torque, open_stiffness_Pa_s_m3);
   return m;
 }
 
-std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m) {
+std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m, const MetricList& list) {
   const Scenario& s = sim.scenario();
   const RunHealth& h = sim.health();
   JsonWriter w;
@@ -117,6 +104,7 @@ std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m) {
   w.KeyNumber("rear_torque_final_Nm", m.rear_torque_final_Nm);
   w.KeyNumber("rear_torque_build_up_time_s", m.rear_torque_build_up_time_s);
   w.KeyNumber("peak_front_slip_ratio", m.peak_front_slip_ratio);
+  w.KeyNumber("front_slip_integral_s", m.front_slip_integral_s);
   w.KeyNumber("speed_gain_1s_m_s", m.speed_gain_1s_m_s);
   w.KeyNumber("speed_gain_3s_m_s", m.speed_gain_3s_m_s);
   w.KeyNumber("front_rear_speed_ratio_final", m.front_rear_speed_ratio_final);
@@ -128,8 +116,11 @@ std::string CarMetricsJson(const CarSimulation& sim, const CarMetrics& m) {
   w.KeyInteger("needle_travel_steps", m.needle_travel_steps);
   w.KeyInteger("valve_saturated_samples", h.valve_saturated_samples);
   w.KeyInteger("controller_faults", h.controller_faults);
+  w.KeyNumber("clutch_energy_J", m.clutch_energy_J);
+  w.KeyNumber("coupling_open_time_s", m.coupling_open_time_s);
   w.EndObject();
   WriteSolverJson(w, h);
+  WriteMetricListJson(w, list);
   w.EndObject();
   return w.str();
 }

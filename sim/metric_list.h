@@ -5,27 +5,28 @@
 /// Every name ends in its unit suffix as scenario keys do ("rise_time_s", "pressure_final_Pa",
 /// "rear_torque_share" for a dimensionless ratio). Bench step records are prefixed by their
 /// index: "step1_rise_time_s". The order is fixed by the scenario's kind and shape, so two runs
-/// of the same scenario list the same names in the same order.
+/// of the same scenario list the same names in the same order. The names (without the step
+/// prefix) are those of the catalogue, metrics/metric_catalog.h, in its order.
 
+#include <span>
 #include <string>
 #include <vector>
 
+#include "metrics/metric_catalog.h"
+#include "output/json_writer.h"
 #include "sim/bench_metrics.h"
 #include "sim/car_metrics.h"
 
 namespace awdsim {
 
-struct NamedMetric {
-  std::string name;  ///< with unit suffix
-  double value;      ///< NaN where the metric is undefined (e.g. a level never reached)
-};
+/// The bench run's metrics: per step record (stepinfo, integral errors, saturation), then the
+/// run totals; only the catalogue names in `selection` if it is not empty (output.metrics).
+MetricList BenchMetricList(const BenchMetrics& m, std::span<const std::string> selection = {});
 
-using MetricList = std::vector<NamedMetric>;
+/// The car run's metrics (launch, coupling); only those in `selection` if it is not empty.
+MetricList CarMetricList(const CarMetrics& m, std::span<const std::string> selection = {});
 
-/// The bench run's metrics: per step record (stepinfo + saturation), then the run totals.
-MetricList BenchMetricList(const BenchMetrics& m);
-
-/// The car run's metrics (launch, coupling).
-MetricList CarMetricList(const CarMetrics& m);
+/// The list as the "metrics" object of metrics.json: one member per entry, in list order.
+void WriteMetricListJson(JsonWriter& w, const MetricList& list);
 
 }  // namespace awdsim

@@ -105,7 +105,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
     report.events = car.events();
     if (files) {
       files->timeseries_csv = TimeseriesCsv(car.signals(), scenario.output.decimation);
-      files->metrics_json = CarMetricsJson(car, report.car_metrics);
+      files->metrics_json = CarMetricsJson(car, report.car_metrics, report.metric_list);
       files->resolved_yaml = DumpResolvedYaml(scenario);
       files->events_csv = EventsCsv(report.events);
     }
@@ -124,7 +124,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
   report.events = sim.events();
   if (files) {
     files->timeseries_csv = TimeseriesCsv(sim.signals(), scenario.output.decimation);
-    files->metrics_json = BenchMetricsJson(sim, report.metrics);
+    files->metrics_json = BenchMetricsJson(sim, report.metrics, report.metric_list);
     files->resolved_yaml = DumpResolvedYaml(scenario);
     files->events_csv = EventsCsv(report.events);
   }
