@@ -15,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "app/compare_command.h"
 #include "app/design_command.h"
 #include "app/merge_command.h"
+#include "app/regress_command.h"
 #include "app/sweep_command.h"
 #include "common/input_error.h"
 #include "output/run_output.h"
@@ -191,6 +193,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   awdsim::SweepCommand sweep(app);
   awdsim::MergeCommand merge(app);
+  const awdsim::RegressCommand regress(app);
+  const awdsim::CompareCommand compare(app);
 
   try {
     app.parse(argc, argv);
@@ -211,6 +215,8 @@ int main(int argc, char** argv) {
       awdsim::RunDesignCommand(design_options);
       return kExitOk;
     }
+    if (regress.parsed()) return regress.Run();
+    if (compare.parsed()) return compare.Run();
     if (tyre->parsed())
       return RunTyreGrid(tir_path, fz_spec, kappa_spec, alpha_spec, mu_road, tyre_out);
     const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
