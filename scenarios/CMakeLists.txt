@@ -3,7 +3,7 @@
 # plain structs: the loader links none of those libraries.
 awdsim_library(awdsim_scenarios
   SOURCES scenario_fields.cc scenario_loader.cc
-  DEPS awdsim_common yaml-cpp)
+  DEPS awdsim_common awdsim_metrics yaml-cpp)
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(scenarios_test

@@ -84,6 +84,8 @@ struct OutputParams {
   int decimation{1};         ///< write every n-th macro step to timeseries.csv, >= 1
   double settle_band{0.02};  ///< settling band of the step metrics (stepinfo: 2 %), (0, 0.5)
   double final_window_fraction{0.1};  ///< final value: mean over this last part of a step, (0, 1]
+  /// metrics to report (metrics/metric_catalog.h names); empty: every metric of the kind
+  std::vector<std::string> metrics;
 };
 
 struct Scenario {

@@ -1,7 +1,9 @@
 #include "scenarios/scenario_fields.h"
 
 #include "controllers/ecu_signals.h"
+#include "metrics/metric_catalog.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -63,6 +65,15 @@ std::vector<std::string_view> EcuSignalNames() {
   return names;
 }
 
+// every metric name of the catalogue (metrics/metric_catalog.h), once, the values of
+// output.metrics; which kind each applies to is checked after loading
+std::vector<std::string_view> MetricNames() {
+  std::vector<std::string_view> names;
+  for (const MetricInfo& m : MetricCatalog())
+    if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
+  return names;
+}
+
 template <class T>
 constexpr FieldType TypeOf() {
   if constexpr (std::is_same_v<T, double>) {
@@ -83,6 +94,8 @@ constexpr FieldType TypeOf() {
     return FieldType::kNumberMap;
   } else if constexpr (std::is_same_v<T, NameMap>) {
     return FieldType::kNameMap;
+  } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+    return FieldType::kNameList;
   } else {
     static_assert(std::is_same_v<T, std::vector<std::array<double, 2>>> ||
                       std::is_same_v<T, std::vector<std::array<double, 5>>>,
@@ -845,6 +858,10 @@ std::vector<FieldSpec> BuildFields() {
                     "final value: mean over this last part of a step")
                   .Above(0)
                   .AtMost(1));
+  e.push_back(Entry(AWDSIM_FIELD(output.metrics),
+                    "metrics to report in metrics.json and to sweeps/regress (README, Metrics); "
+                    "[]: every metric of the scenario's kind")
+                  .OneOf(MetricNames()));
 
   std::vector<FieldSpec> fields;
   fields.reserve(e.size());
@@ -919,6 +936,8 @@ std::string_view FieldSpec::TypeName() const {
     case FieldType::kNumberMap:
     case FieldType::kNameMap:
       return "map";
+    case FieldType::kNameList:
+      return "names";
   }
   return "?";
 }
@@ -950,6 +969,8 @@ std::string FieldSpec::RangeText() const {
              (BoundsText() == "any" ? std::string() : ", each " + BoundsText());
     case FieldType::kNameMap:
       return "{name: " + (allowed.empty() ? std::string("name") : joined(allowed)) + ", ...}";
+    case FieldType::kNameList:
+      return "[name, ...], each " + (allowed.empty() ? std::string("a name") : joined(allowed));
     case FieldType::kTable:
       break;
     case FieldType::kDouble:
@@ -1136,6 +1157,11 @@ std::string FormatFieldValue(const FieldSpec& field, const Scenario& s) {
             }
           }
           return out + "}";
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          // a flow sequence of quoted names, "["a", "b"]"
+          std::string out = "[";
+          for (std::size_t i = 0; i < v.size(); ++i) out += (i > 0 ? ", " : "") + QuoteString(v[i]);
+          return out + "]";
         } else {
           return rows(v);
         }

@@ -34,6 +34,7 @@ enum class FieldType {
   kTable,      ///< rows of FieldSpec::table.columns numbers, std::vector<std::array<double, N>>
   kNumberMap,  ///< {name: number, ...} in file order (common/named_values.h NumberMap)
   kNameMap,    ///< {name: name, ...} in file order, values from FieldSpec::allowed (NameMap)
+  kNameList,  ///< [name, ...] in file order, each from FieldSpec::allowed, std::vector<std::string>
 };
 
 /// Typed access to one member of Scenario (both a mutable and a const view).
@@ -48,7 +49,7 @@ using AnyFieldAccess =
                  FieldAccess<Schedule>, FieldAccess<CouplingType>, FieldAccess<std::vector<double>>,
                  FieldAccess<std::vector<std::array<double, 2>>>,
                  FieldAccess<std::vector<std::array<double, 5>>>, FieldAccess<NumberMap>,
-                 FieldAccess<NameMap>>;
+                 FieldAccess<NameMap>, FieldAccess<std::vector<std::string>>>;
 
 /// One end of a valid range.
 struct Bound {
@@ -113,7 +114,8 @@ struct FieldSpec {
   std::optional<Bound> min;
   std::optional<Bound> max;
   bool nonzero{false};  ///< double: 0 is refused (a signed radius: the sign is the direction)
-  /// string and enum: the allowed values (string, empty: see charset); name map: of the values
+  /// string and enum: the allowed values (string, empty: see charset); name map: of the values;
+  /// name list: of each entry
   std::vector<std::string_view> allowed;
   std::string_view charset;  ///< string: allowed characters as in a regex class, "A-Za-z0-9_.-"
   /// string: what file the path names ("tyre file"); empty: not a path. A given relative path
@@ -140,7 +142,7 @@ struct FieldSpec {
   /// Leaf without its unit suffix ("elasticity"), for "did you mean" on a wrong unit.
   std::string_view Stem() const;
   /// Human-readable type: "double", "int", "bool", "string", "schedule", "enum", "list",
-  /// "table", "map".
+  /// "table", "map", "names".
   std::string_view TypeName() const;
   /// The range as text, e.g. "> 0", "[0, 1)", "open_loop | pi", "[A-Za-z0-9_.-]+", and for
   /// tables the row shape and rules.

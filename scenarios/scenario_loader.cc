@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "common/input_error.h"
+#include "metrics/metric_catalog.h"
 #include "scenarios/scenario_fields.h"
 
 namespace awdsim {
@@ -121,6 +122,9 @@ std::string Expectation(const FieldSpec& f) {
              (f.BoundsText() == "any" ? std::string() : ", each" + Within(f.BoundsText()));
     case FieldType::kNameMap:
       return "a map of name: name entries, each value one of " +
+             std::string(f.allowed.empty() ? "any name" : "the names in `awdsim keys`");
+    case FieldType::kNameList:
+      return "a list of names, each one of " +
              std::string(f.allowed.empty() ? "any name" : "the names in `awdsim keys`");
   }
   return "?";
@@ -657,6 +661,31 @@ Map CheckedMap(const YAML::Node& node, const FieldSpec& f, const ValueSite& site
   return map;
 }
 
+// a list of distinct names, each one of f.allowed (if any), in file order
+std::vector<std::string> CheckedNameList(const YAML::Node& node, const FieldSpec& f,
+                                         const ValueSite& site) {
+  if (!node.IsSequence()) FailExpected(site.Here(f), f, "got " + Describe(node));
+  std::vector<std::string> list;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    const InputLocation where = site.At(item, f);
+    const std::string what = "entry " + std::to_string(i + 1);
+    if (!item.IsScalar() || item.Scalar().empty()) {
+      Fail(where, what + ": expected a name, got " + Describe(item));
+    }
+    const std::string& text = item.Scalar();
+    if (!f.allowed.empty() &&
+        std::find(f.allowed.begin(), f.allowed.end(), text) == f.allowed.end()) {
+      Fail(where, what + ": unknown name " + Quoted(text) + ValueSuggestion(text, f.allowed));
+    }
+    if (std::find(list.begin(), list.end(), text) != list.end()) {
+      Fail(where, what + ": " + Quoted(text) + " is listed twice");
+    }
+    list.push_back(text);
+  }
+  return list;
+}
+
 // the folder relative paths are resolved against: the scenario file's, else the current one
 std::filesystem::path BaseFolder(const Locator& locator, const InputLocation& where) {
   std::error_code ec;
@@ -765,6 +794,8 @@ void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key
           access.mut(s) = CheckedList(value, f, site);
         } else if constexpr (std::is_same_v<T, NumberMap> || std::is_same_v<T, NameMap>) {
           access.mut(s) = CheckedMap<T>(value, f, site, locator);
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          access.mut(s) = CheckedNameList(value, f, site);
         } else {
           access.mut(s) = CheckedTable<std::tuple_size_v<typename T::value_type>>(value, f, site);
         }
@@ -1216,8 +1247,21 @@ void CheckKinds(const Scenario& s, const Origins& origins, const std::string& fi
   }
 }
 
+// output.metrics: each name must be a metric of the scenario's kind
+void CheckMetricKinds(const Scenario& s, const Origins& origins, const std::string& file) {
+  const FieldSpec& f = Field("output.metrics");
+  for (const std::string& name : s.output.metrics) {
+    if (FindMetric(name, s.kind) != nullptr) continue;
+    const Origin* given = origins.Find(f.key);
+    Fail(given != nullptr ? given->where : origins.Fallback(f, file),
+         "metric " + Quoted(name) + " does not apply to kind: " + Printable(s.kind) +
+             " (see README, Metrics)");
+  }
+}
+
 void CheckScenario(const Scenario& s, const Origins& origins, const std::string& file) {
   CheckKinds(s, origins, file);
+  CheckMetricKinds(s, origins, file);
   CheckRequired(s, origins, file);
   CheckRelations(s, origins, file);
   CheckRates(s, origins, file);

@@ -100,7 +100,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
     car.Run();
     RunReport report;
     report.car_metrics = ComputeCarMetrics(car);
-    report.metric_list = CarMetricList(report.car_metrics);
+    report.metric_list = CarMetricList(report.car_metrics, scenario.output.metrics);
     report.health = car.health();
     report.events = car.events();
     if (files) {
@@ -119,7 +119,7 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
   sim.Run();
   RunReport report;
   report.metrics = ComputeBenchMetrics(sim);
-  report.metric_list = BenchMetricList(report.metrics);
+  report.metric_list = BenchMetricList(report.metrics, scenario.output.metrics);
   report.health = sim.health();
   report.events = sim.events();
   if (files) {

@@ -227,6 +227,9 @@ Scenario Perturbed(std::uint64_t seed, const std::string& kind) {
             for (auto& row : v) {
               for (double& x : row) x *= factor(rng);
             }
+          } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+            // output.metrics: two names that apply to either kind, in non-catalogue order
+            v = {"needle_travel_steps", "pressure_final_Pa"};
           }
         },
         f.access);
@@ -715,6 +718,37 @@ TEST(ScenarioMaps, ErrorsNameTheEntry) {
               {"controller.type=fmu"});
   ExpectError(WithLine("  on_fault: ignore\n"), 8, 13, "controller.on_fault",
               "one of stop | continue");
+}
+
+// output.metrics: a list of catalogue metric names (metrics/metric_catalog.h), file order kept
+TEST(ScenarioNameList, OutputMetricsLoadsDumpsAndSets) {
+  const Scenario s =
+      LoadScenarioString(WithLine("output:\n  metrics: [iae_Pa_s, rise_time_s]\n"), "m.yaml");
+  EXPECT_EQ(s.output.metrics, (std::vector<std::string>{"iae_Pa_s", "rise_time_s"}));
+  EXPECT_TRUE(LoadScenarioString(kMinimal, "min.yaml").output.metrics.empty());  // default: all
+  // the dump writes it as a flow list of quoted names that loads back
+  const std::string dump = DumpResolvedYaml(s);
+  EXPECT_NE(dump.find("  metrics: [\"iae_Pa_s\", \"rise_time_s\"]\n"), std::string::npos) << dump;
+  EXPECT_EQ(LoadScenarioString(dump, "dump.yaml").output.metrics, s.output.metrics);
+  EXPECT_NE(DumpResolvedYaml(LoadScenarioString(kMinimal, "min.yaml")).find("  metrics: []\n"),
+            std::string::npos);
+  // --set replaces the whole list
+  const Scenario set =
+      LoadScenarioString(kMinimal, "min.yaml", {"output.metrics=[needle_travel_steps]"});
+  EXPECT_EQ(set.output.metrics, std::vector<std::string>{"needle_travel_steps"});
+}
+
+TEST(ScenarioNameList, UnknownDuplicateOrOtherKindMetricsAreRefused) {
+  ExpectError(WithLine("output:\n  metrics: [iae_Pa_s, rise_time]\n"), 9, 23, "output.metrics",
+              "entry 2: unknown name 'rise_time'; did you mean 'rise_time_s'?");
+  ExpectError(WithLine("output:\n  metrics: [iae_Pa_s, iae_Pa_s]\n"), 9, 23, "output.metrics",
+              "entry 2: 'iae_Pa_s' is listed twice");
+  ExpectError(WithLine("output:\n  metrics: iae_Pa_s\n"), 9, 12, "output.metrics",
+              "expected a list of names");
+  ExpectError(WithLine("output:\n  metrics: [[a]]\n"), 9, 13, "output.metrics",
+              "entry 1: expected a name");
+  ExpectError(WithLine("output:\n  metrics: [speed_gain_1s_m_s]\n"), 9, 12, "output.metrics",
+              "metric 'speed_gain_1s_m_s' does not apply to kind: bench");
 }
 
 }  // namespace

@@ -83,6 +83,9 @@ inline std::vector<std::uint64_t> Bits(const Scenario& s) {
               out.push_back(std::hash<std::string>{}(name));
               out.push_back(std::hash<std::string>{}(x));
             }
+          } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+            out.push_back(v.size());
+            for (const std::string& name : v) out.push_back(std::hash<std::string>{}(name));
           } else {
             rows(v);
           }
