@@ -182,8 +182,11 @@ std::string FormatComparison(const Comparison& c, bool failures_only) {
     if (failures_only && r.verdict == Verdict::kOk) continue;
     std::string verdict = VerdictText(r.verdict);
     if (!r.note.empty()) verdict += ": " + r.note;
-    cells.push_back({r.case_name, r.metric.empty() ? "-" : r.metric, Number(r.base), Number(r.now),
-                     Change(r.base, r.now), Allowed(r.allowed), verdict});
+    // a whole-case row (error, stale) has no values
+    const bool whole_case = r.metric.empty();
+    cells.push_back({r.case_name, whole_case ? "-" : r.metric, whole_case ? "-" : Number(r.base),
+                     whole_case ? "-" : Number(r.now), Change(r.base, r.now), Allowed(r.allowed),
+                     verdict});
   }
   std::vector<std::size_t> width(header.size());
   for (std::size_t k = 0; k < header.size(); ++k) width[k] = header[k].size();

@@ -98,6 +98,14 @@ TEST(RegressCli, WorseControllerSettingFailsWithAReadableTable) {
   EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
 }
 
+// a case whose run fails is a regression (exit 1) with the solver's message in the table
+TEST(RegressCli, AFailingRunIsARegressionWithItsMessage) {
+  const Result r = Awdsim("regress " + kSuite + " --baseline " + kBaseline +
+                          " --case pi_10rpm --set solver.max_steps_per_macro_step=1");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("pi_10rpm +- +- +- +- +- +error: CVode failed"));
+}
+
 TEST(RegressCli, BadInputIsExitTwoWithAClearMessage) {
   const fs::path dir = TempDir("bad");
   Result r = Awdsim("regress " + kSuite + " --baseline " + (dir / "none.json").string());

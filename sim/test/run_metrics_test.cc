@@ -5,9 +5,11 @@
 
 #include <cmath>
 
+#include "metrics/metric_catalog.h"
 #include "metrics/signal_metrics.h"
 #include "scenarios/scenario_loader.h"
 #include "sim/bench_simulation.h"
+#include "sim/metric_list.h"
 #include "sim/run_scenario.h"
 
 namespace awdsim {
@@ -70,6 +72,30 @@ TEST(RunMetrics, OutputMetricsSelectsWhatIsReported) {
   EXPECT_NE(json.find("\"step1_rise_time_s\"", flat), std::string::npos);
   EXPECT_EQ(json.find("\"step1_iae_Pa_s\"", flat), std::string::npos);
   EXPECT_NE(json.find("\"iae_Pa_s\""), std::string::npos);  // in the steps records
+}
+
+// the run's list and the catalogue (which output.metrics accepts) name the same metrics in the
+// same order, so every listed metric can be selected and every selectable one is listed
+TEST(RunMetrics, ListsAndCatalogueAgree) {
+  auto catalogue = [](const char* kind, bool per_step) {
+    std::vector<std::string> names;
+    for (const MetricInfo& m : MetricCatalog())
+      if (m.kind == kind && m.per_step == per_step) names.emplace_back(m.name);
+    return names;
+  };
+  BenchMetrics bench;
+  bench.steps.resize(1);
+  std::vector<std::string> step_names, total_names;
+  for (const NamedMetric& x : BenchMetricList(bench)) {
+    const std::string base(CatalogName(x.name));
+    (base == x.name ? total_names : step_names).push_back(base);
+  }
+  EXPECT_EQ(step_names, catalogue("bench", true));
+  EXPECT_EQ(total_names, catalogue("bench", false));
+  std::vector<std::string> car_names;
+  for (const NamedMetric& x : CarMetricList(CarMetrics{})) car_names.push_back(x.name);
+  EXPECT_EQ(car_names, catalogue("vehicle", false));
+  EXPECT_TRUE(catalogue("vehicle", true).empty());
 }
 
 }  // namespace
