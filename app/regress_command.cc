@@ -71,9 +71,19 @@ int RegressCommand::Run() const {
     c.overrides.insert(c.overrides.end(), overrides_.begin(), overrides_.end());
   const std::vector<PreparedCase> cases = PrepareSuite(suite);
   Baseline baseline;
-  const bool have_baseline = std::filesystem::exists(baseline_path_);
-  if (!update_ || have_baseline) {
+  bool have_baseline = std::filesystem::exists(baseline_path_);
+  if (update_ && have_baseline) {
+    // the old baseline is only shown against; one that cannot be read is simply replaced
+    try {
+      baseline = LoadBaselineFile(baseline_path_);
+    } catch (const InputError& e) {
+      std::printf("regress: note: replacing an unreadable baseline (%s)\n", e.what());
+      have_baseline = false;
+    }
+  } else if (!update_) {
     baseline = LoadBaselineFile(baseline_path_);  // a missing one: InputError suggesting --update
+  }
+  if (have_baseline) {
     if (baseline.suite != suite.name) {
       InputLocation where;
       where.file = baseline_path_;
