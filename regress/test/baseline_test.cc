@@ -28,7 +28,8 @@ TEST(Baseline, RoundTripsBitForBitAndSorts) {
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
   for (int i = 0; i < 200; ++i)
-    b.cases["zcase"]["m" + std::to_string(i)] = std::ldexp(mantissa(rng), exponent(rng));
+    b.cases["zcase"][std::string("m").append(std::to_string(i))] =  // append: GCC 12 -Wrestrict
+        std::ldexp(mantissa(rng), exponent(rng));
   b.cases["acase"]["nan_s"] = std::numeric_limits<double>::quiet_NaN();
   b.cases["acase"]["tiny"] = std::numeric_limits<double>::denorm_min();
   b.cases["acase"]["zero"] = -0.0;
@@ -87,7 +88,7 @@ TEST(Baseline, MissingFileSuggestsUpdate) {
 
 TEST(Baseline, WriteReplacesAtomicallyAndReadsBack) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("awdsim_baseline_test_" + std::to_string(::getpid()));
+                   std::string("awdsim_baseline_test_").append(std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "baseline.json").string();
