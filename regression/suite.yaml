@@ -4,12 +4,11 @@
 #   build/awdsim regress regression/suite.yaml --baseline regression/baseline.json --update
 # and review its diff like code before committing it.
 #
-# The `existing` controller (the car's production control, another change) is not in the suite
-# yet: its cases (a tarmac and a gravel launch under `controller.type: existing`, and
-# braking_abs) are to be added here, with a baseline update, once it is merged.
+# The car's launches run with the open-loop stand-in, the `existing` controller (today's
+# control, thesis ch. 1.2) and the gain-scheduled PI with the torque-share set-point (ch. 6.4).
 #
-# Cost: three 16 s bench runs (~15 ms each) and three car runs of 4-6 s (~0.1 s each), well
-# under a second of CPU in a Release build.
+# Cost: three 16 s bench runs (~15 ms each) and seven car runs of 4-6 s (~0.1 s each), about
+# 0.6 s of CPU in a Release build.
 name: awdsim_regression
 
 # Tolerances. On the same build the runs are deterministic bit for bit (DESIGN.md), so any
@@ -59,6 +58,15 @@ cases:
     scenario: ../scenarios/vehicle/launch_tarmac_2nd_30kmh.yaml
   - name: launch_gravel_2nd_30kmh
     scenario: ../scenarios/vehicle/launch_gravel_2nd_30kmh.yaml
+  # the same launches under the existing control and the gain-scheduled PI (docs/CAR_CONTROL.md)
+  - name: launch_tarmac_2nd_30kmh_existing
+    scenario: ../scenarios/vehicle/launch_tarmac_2nd_30kmh_existing.yaml
+  - name: launch_gravel_2nd_30kmh_existing
+    scenario: ../scenarios/vehicle/launch_gravel_2nd_30kmh_existing.yaml
+  - name: launch_tarmac_2nd_30kmh_pi_scheduled
+    scenario: ../scenarios/vehicle/launch_tarmac_2nd_30kmh_pi_scheduled.yaml
+  - name: launch_gravel_2nd_30kmh_pi_scheduled
+    scenario: ../scenarios/vehicle/launch_gravel_2nd_30kmh_pi_scheduled.yaml
   # braking with ABS: the one case where the coupling must let go (coupling_open_time_s);
   # the launch metrics mean nothing here, so only the coupling's are kept
   - name: braking_abs
