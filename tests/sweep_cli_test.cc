@@ -123,9 +123,13 @@ TEST_F(SweepCli, TableHasOneRowPerCaseInCaseOrder) {
   EXPECT_EQ(line.rfind("case,controller.gain_s_m3,controller.integral_time_s,step0_t_step_s,", 0),
             0u)
       << line;
-  EXPECT_NE(line.find(",pressure_final_Pa,pressure_max_final_Pa,clutch_torque_final_Nm,"
-                      "needle_travel_steps,status,message"),
-            std::string::npos);
+  // the bench's run totals are metric columns (their order is the metric catalogue's), and the
+  // row ends with the case's status and message
+  for (const char* metric : {",pressure_final_Pa,", ",pressure_max_final_Pa,",
+                             ",clutch_torque_final_Nm,", ",needle_travel_steps,"})
+    EXPECT_NE(line.find(metric), std::string::npos) << metric << " in " << line;
+  EXPECT_EQ(line.substr(line.size() - std::string(",status,message").size()), ",status,message")
+      << line;
   for (std::size_t i = 0; i < kCases; ++i) {
     ASSERT_TRUE(std::getline(in, line));
     EXPECT_EQ(line.rfind(std::to_string(i) + ",", 0), 0u) << line;
