@@ -1,0 +1,14 @@
+# The car's CAN bus as the coupling's ECU sees it: a strict DBC reader, the signal codec
+# (the DBC's quantisation), the bus model (10 ms frames, 0-4 periods delay) and the ASC log.
+awdsim_library(awdsim_can
+  SOURCES dbc.cc signal_codec.cc can_bus.cc asc_log.cc
+  DEPS awdsim_common)
+# the DBC a car scenario uses unless it names one (can.dbc_file)
+target_compile_definitions(awdsim_can PRIVATE
+  AWDSIM_DEFAULT_DBC_FILE="${PROJECT_SOURCE_DIR}/can/awdsim.dbc")
+
+if(AWDSIM_BUILD_TESTS)
+  awdsim_test(can_test
+    SOURCES test/dbc_test.cc test/signal_codec_test.cc test/can_bus_test.cc test/asc_log_test.cc
+    DEPS awdsim_can)
+endif()
