@@ -1,9 +1,10 @@
 # Strict YAML scenario loader and the scenario field registry (the one list of keys).
 # The coupling, controller, vehicle and driveline parameter headers it fills are header-only
-# plain structs: the loader links none of those libraries.
+# plain structs: the loader links none of those libraries. It links awdsim_can to check the
+# content of can.dbc_file.
 awdsim_library(awdsim_scenarios
   SOURCES scenario_fields.cc scenario_loader.cc
-  DEPS awdsim_common awdsim_metrics yaml-cpp)
+  DEPS awdsim_common awdsim_metrics awdsim_can yaml-cpp)
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(scenarios_test

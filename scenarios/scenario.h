@@ -62,6 +62,15 @@ struct DriverParams {
   Schedule esp_schedule;        ///< ESP active flag over time as the bus reports it, [time_s, 0|1]
 };
 
+/// The car's CAN bus as the coupling's ECU sees it (kind vehicle; can/can_bus.h, docs/CAN.md).
+struct CanParams {
+  bool enabled{true};  ///< false: the ECU reads the true signals (no frames, delay, quantisation)
+  double period_s{0.01};  ///< frame period of every message (thesis: 10 ms), multiple of step_s
+  int delay_samples{1};  ///< periods from a frame's sending to the ECU's use (thesis: 0–4), [0, 4]
+  std::string dbc_file;  ///< DBC defining frames and quantisation; empty: can/awdsim.dbc
+  bool asc_log{false};   ///< also write every frame sent to can.asc (Vector ASC) in the run folder
+};
+
 /// CVODE settings for the driveline/coupling state.
 struct SolverParams {
   double relative_tolerance{
@@ -100,6 +109,7 @@ struct Scenario {
   TyreSetup tyres;
   RoadParams road;
   DriverParams driver;
+  CanParams can;
   ControllerParams controller;
   SolverParams solver;
   OutputParams output;

@@ -13,6 +13,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "can/can_bus.h"
+
 namespace awdsim {
 namespace {
 
@@ -178,6 +180,10 @@ class Entry {
     spec_.file_kind = file_kind;
     return *this;
   }
+  Entry& ContentCheckedBy(void (*check)(const std::string& path)) {
+    spec_.check_file = check;
+    return *this;
+  }
   template <class E>
   Entry& Names(std::initializer_list<std::pair<std::string_view, E>> names) {
     for (const auto& [name, value] : names) {
@@ -256,13 +262,14 @@ Column ColumnWithin(std::string_view name, double lo, double hi) {
 }
 
 // the sections that belong to one scenario kind; all others apply to every kind
-constexpr std::array<std::pair<std::string_view, std::string_view>, 6> kKindOfSection{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 7> kKindOfSection{{
     {"bench", "bench"},
     {"vehicle", "vehicle"},
     {"driveline", "vehicle"},
     {"tyres", "vehicle"},
     {"road", "vehicle"},
     {"driver", "vehicle"},
+    {"can", "vehicle"},
 }};
 
 // the key is the stringised member path, so key and C++ field name cannot drift apart
@@ -672,6 +679,25 @@ std::vector<FieldSpec> BuildFields() {
                     "path follower: hold a circle of this radius (left turn > 0, right < 0)")
                   .NonZero()
                   .Unset("no path follower"));
+
+  // --- can: the bus between the car's senders and the coupling's ECU (can/can_bus.h) ---
+  e.push_back(Entry(AWDSIM_FIELD(can.enabled),
+                    "false: the ECU reads the true signals (no frames, delay or quantisation)"));
+  e.push_back(Entry(AWDSIM_FIELD(can.period_s), "frame period of every message (thesis: 10 ms)")
+                  .Above(0)
+                  .MultipleOfStep());
+  e.push_back(Entry(AWDSIM_FIELD(can.delay_samples),
+                    "frame periods from sending to the ECU's use (thesis: up to 4)")
+                  .Unit("periods")
+                  .AtLeast(0)
+                  .AtMost(4));
+  e.push_back(Entry(AWDSIM_FIELD(can.dbc_file),
+                    "DBC file defining the frames and each signal's quantisation")
+                  .PathOf("DBC file")
+                  .ContentCheckedBy(&CheckBusDbcFile)
+                  .Unset("can/awdsim.dbc, shipped"));
+  e.push_back(Entry(AWDSIM_FIELD(can.asc_log),
+                    "also write every frame sent to can.asc (Vector ASC) in the run folder"));
 
   // --- controller ---
   e.push_back(Entry(AWDSIM_FIELD(controller.type), "valve controller")

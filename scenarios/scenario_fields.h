@@ -122,6 +122,9 @@ struct FieldSpec {
   /// is resolved against the scenario file's folder (--set: the current directory), stored
   /// absolute and lexically normal, and must name a readable regular file
   std::string_view file_kind;
+  /// string path: reads the file and throws InputError (naming the file and its line) if its
+  /// content is bad; the loader reports that at the key. nullptr: the file is only opened
+  void (*check_file)(const std::string& path){nullptr};
   /// enum: name and C++ enumerator value of each entry of `allowed`, in the same order
   std::vector<std::pair<std::string_view, int>> enum_values;
   TableRules table;         ///< table: columns and row rules
@@ -166,7 +169,7 @@ std::string BoundsText(const std::optional<Bound>& min, const std::optional<Boun
 bool InBounds(double value, const std::optional<Bound>& min, const std::optional<Bound>& max);
 
 /// Every scenario key in file order (top level, then coupling, bench, vehicle, driveline, tyres,
-/// road, driver, controller, solver, output). Built once; immutable.
+/// road, driver, can, controller, solver, output). Built once; immutable.
 const std::vector<FieldSpec>& ScenarioFields();
 
 /// The field with this dotted key, or nullptr.

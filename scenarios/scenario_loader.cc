@@ -725,6 +725,14 @@ std::string CheckedPath(const std::string& text, const FieldSpec& f, const Input
   if (!std::filesystem::is_regular_file(status)) fail("not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("not readable");
+  if (f.check_file != nullptr) {
+    // the file's own error (its path and line) becomes the problem at this key
+    try {
+      f.check_file(resolved);
+    } catch (const InputError& e) {
+      Fail(where, "bad " + noun + given + ": " + e.what());
+    }
+  }
   return resolved;
 }
 
@@ -1183,7 +1191,8 @@ void CheckRelations(const Scenario& s, const Origins& origins, const std::string
 void CheckRates(const Scenario& s, const Origins& origins, const std::string& file) {
   const FieldSpec& step = Field("step_s");
   for (const FieldSpec& f : ScenarioFields()) {
-    if (!f.multiple_of_step) continue;
+    // a rate of the other kind (the car's bus on a bench run) is not run at all
+    if (!f.multiple_of_step || !f.AppliesTo(s.kind)) continue;
     const double rate = NumberOf(f, s);
     const double n = std::round(rate / s.step_s);
     if (n >= 1 && std::abs(rate - n * s.step_s) <= kStepMultipleRelTol * rate) continue;

@@ -2,9 +2,9 @@
 /// @file
 /// The strict scenario loader. A scenario file is a YAML map whose keys are the registry's
 /// (scenarios/scenario_fields.h): top-level `name, kind, duration_s, step_s` and the sections
-/// `coupling:, bench:, vehicle:, driveline:, tyres:, road:, driver:, controller:, solver:,
+/// `coupling:, bench:, vehicle:, driveline:, tyres:, road:, driver:, can:, controller:, solver:,
 /// output:` holding `<field>: value`. `bench:` applies to `kind: bench` only, the car's sections
-/// (vehicle to driver) to `kind: vehicle` only; a key of the other kind is refused. Anything else
+/// (vehicle to can) to `kind: vehicle` only; a key of the other kind is refused. Anything else
 /// is refused with an InputError naming file, 1-based line and column, the dotted key, what
 /// was expected and, where one is close, the nearest valid key:
 ///

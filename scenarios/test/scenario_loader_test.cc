@@ -86,14 +86,15 @@ TEST(ScenarioFields, EveryStructMemberIsRegistered) {
   EXPECT_EQ(RegisteredIn("tyres"), MemberCount<TyreSetup>());
   EXPECT_EQ(RegisteredIn("road"), MemberCount<RoadParams>());
   EXPECT_EQ(RegisteredIn("driver"), MemberCount<DriverParams>());
+  EXPECT_EQ(RegisteredIn("can"), MemberCount<CanParams>());
   EXPECT_EQ(RegisteredIn("controller"), MemberCount<ControllerParams>());
   EXPECT_EQ(RegisteredIn("solver"), MemberCount<SolverParams>());
   EXPECT_EQ(RegisteredIn("output"), MemberCount<OutputParams>());
   // top level: the plain keys, one member per section, and source_file (not a key)
   EXPECT_EQ(RegisteredIn("") + ScenarioSections().size() + 1, MemberCount<Scenario>());
-  EXPECT_EQ(ScenarioSections(),
-            (std::vector<std::string_view>{"coupling", "bench", "vehicle", "driveline", "tyres",
-                                           "road", "driver", "controller", "solver", "output"}));
+  EXPECT_EQ(ScenarioSections(), (std::vector<std::string_view>{
+                                    "coupling", "bench", "vehicle", "driveline", "tyres", "road",
+                                    "driver", "can", "controller", "solver", "output"}));
 }
 
 TEST(ScenarioFields, KeysAreUniqueAndTheIssueKeysExist) {
@@ -252,6 +253,7 @@ Scenario Perturbed(std::uint64_t seed, const std::string& kind) {
     s.driver.steer_schedule.points = {{0.0, -0.1 / 3}, {2.0 / 3, 0.2}};
     s.driver.circle_radius_m = -100.0 / 3;
     s.tyres.file = test::SourceTyreFile();  // a given path is stored absolute
+    s.can.period_s = 10 * s.step_s;
   }
   return s;
 }
@@ -283,7 +285,7 @@ TEST(ScenarioLoader, DumpKeepsDefaultsAndUnsetKeys) {
   EXPECT_THAT(dump, HasSubstr("  # gain_s_m3: unset\n"));
   // the car's sections do not apply to a bench run: left out (they hold their defaults)
   EXPECT_THAT(dump, HasSubstr("# Sections of another kind are left out: vehicle, driveline, "
-                              "tyres, road, driver.\n"));
+                              "tyres, road, driver, can.\n"));
   EXPECT_THAT(dump, Not(HasSubstr("\ndriveline:")));
   for (const FieldSpec& f : ScenarioFields()) {
     if (f.AppliesTo("bench")) {
