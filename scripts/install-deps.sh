@@ -10,6 +10,7 @@ packages=(
   python3-matplotlib  # awdsim plot (Debian's, for /usr/bin/python3)
   time                # /usr/bin/time -v: peak memory in bench/sweep_throughput.sh
   parallel            # GNU parallel: the sweep test runs shards with it (README, Sweeps)
+  python3-can         # the can.asc read-back test (python-can's ASCReader)
 )
 # CI also checks formatting and builds the libFuzzer target with clang
 if [[ "${AWDSIM_CI_TOOLS:-0}" == 1 ]]; then

@@ -1,6 +1,6 @@
 awdsim_library(awdsim_sim
   SOURCES coupling_ecu.cc bench_simulation.cc bench_metrics.cc car_simulation.cc car_metrics.cc metric_list.cc run_scenario.cc
-  DEPS awdsim_scenarios awdsim_coupling awdsim_controllers awdsim_numerics awdsim_metrics
+  DEPS awdsim_scenarios awdsim_can awdsim_coupling awdsim_controllers awdsim_numerics awdsim_metrics
        awdsim_output
        awdsim_driveline awdsim_tyres awdsim_vehicle)
 # the tyre file a car scenario uses unless it names one (tyres.file)

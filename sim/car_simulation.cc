@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "can/dbc.h"
 #include "common/input_error.h"
 #include "tyres/tir_file.h"
 
@@ -39,6 +40,8 @@ enum Column : std::size_t {
   kColBrakeLight,
   kColAbs,
   kColEsp,
+  kColBusSpeed,
+  kColBusSlip,
   kColCount
 };
 
@@ -71,6 +74,21 @@ Scenario WithEcuKnowledge(Scenario s) {
   return s;
 }
 
+// the ECU's differential speed from the wheel speeds it is given (propshaft twist neglected):
+// the angle gear's input speed minus the rear final drive's
+double EcuSlipSpeed_rad_s(const DrivelineParams& dp, const std::array<double, 4>& wheel_rad_s) {
+  return dp.angle_gear_ratio * 0.5 * (wheel_rad_s[0] + wheel_rad_s[1]) -
+         dp.RearFinalDriveRatio() * 0.5 * (wheel_rad_s[2] + wheel_rad_s[3]);
+}
+
+// the CAN bus of a car scenario, or none
+std::optional<CanBus> MakeBus(const Scenario& s, long steps_total) {
+  if (!s.can.enabled) return std::nullopt;
+  const std::string dbc = s.can.dbc_file.empty() ? DefaultDbcFile() : s.can.dbc_file;
+  return CanBus(LoadDbcFile(dbc), std::lround(s.can.period_s / s.step_s), s.can.delay_samples,
+                s.step_s, s.can.asc_log ? steps_total : 0);
+}
+
 // the driving resistance at speed v on a level road: aerodynamic drag and rolling resistance
 double ResistanceForce_N(const VehicleParams& v, double speed_m_s) {
   return 0.5 * v.air_density_kg_m3 * v.drag_area_m2 * speed_m_s * speed_m_s +
@@ -93,10 +111,11 @@ std::vector<std::string> CarSimulation::ChannelNames() {
   for (const char* c : kCorner) n.push_back(std::string("wheel_speed_") + c + "_rad_s");
   for (const char* c : kCorner) n.push_back(std::string("slip_ratio_") + c);
   for (const char* c : kCorner) n.push_back(std::string("wheel_load_") + c + "_N");
-  for (const char* name : {"yaw_rate_rad_s", "position_x_m", "position_y_m", "steer_angle_rad",
-                           "pressure_Pa", "pressure_measured_Pa", "pressure_setpoint_Pa",
-                           "stiffness_cmd_Pa_s_m3", "stiffness_Pa_s_m3", "pressure_max_Pa",
-                           "valve_saturated", "brake_light", "abs_active", "esp_active"})
+  for (const char* name :
+       {"yaw_rate_rad_s", "position_x_m", "position_y_m", "steer_angle_rad", "pressure_Pa",
+        "pressure_measured_Pa", "pressure_setpoint_Pa", "stiffness_cmd_Pa_s_m3",
+        "stiffness_Pa_s_m3", "pressure_max_Pa", "valve_saturated", "brake_light", "abs_active",
+        "esp_active", "bus_vehicle_speed_m_s", "bus_slip_speed_rad_s"})
     n.push_back(name);
   return n;
 }
@@ -112,6 +131,7 @@ CarSimulation::CarSimulation(const Scenario& scenario)
       signals_(ChannelNames(),
                static_cast<std::size_t>(std::lround(scenario.duration_s / scenario.step_s)) + 1) {
   steps_total_ = static_cast<long>(signals_.rows()) - 1;
+  bus_ = MakeBus(scenario, steps_total_);
 
   // the car rolls straight at the start speed in steady state: no start-up transient
   const double v0 = scenario.driver.initial_speed_m_s;
@@ -182,6 +202,53 @@ void CarSimulation::SetGround(DrivelineInputs& in) {
   }
 }
 
+EcuInputs CarSimulation::EcuView(long k, const DrivelineOutputs& out) {
+  const DrivelineParams& dp = scenario_.driveline;
+  EcuInputs in;
+  if (!bus_) {
+    // no bus: the ECU reads the true signals
+    in.wheel_speed_rad_s = out.wheel_speed_rad_s;
+    in.vehicle_speed_m_s = chassis_.Speed_m_s();
+    in.engine_torque_Nm = out.engine_torque_Nm;
+    in.accelerator = inputs_.throttle;
+    in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
+    in.abs_active = abs_active_;
+    in.esp_active = esp_active_;
+    in.slip_speed_rad_s = EcuSlipSpeed_rad_s(dp, in.wheel_speed_rad_s);
+    return in;
+  }
+  // the senders' true signals; the ABS reports wheel speeds as circumferential speeds at its
+  // coded rolling radius (the nominal tyre's), and the ECU turns them back with the same radius
+  const double coded_radius_m = scenario_.vehicle.tyre_unloaded_radius_m;
+  constexpr BusSignal kWheel[4] = {BusSignal::kWheelSpeedFL, BusSignal::kWheelSpeedFR,
+                                   BusSignal::kWheelSpeedRL, BusSignal::kWheelSpeedRR};
+  BusValues truth{};
+  for (std::size_t i = 0; i < 4; ++i)
+    At(truth, kWheel[i]) = out.wheel_speed_rad_s[i] * coded_radius_m;
+  At(truth, BusSignal::kVehicleSpeed) = chassis_.Speed_m_s();
+  At(truth, BusSignal::kEngineTorque) = out.engine_torque_Nm;
+  At(truth, BusSignal::kAccelerator) = inputs_.throttle;
+  At(truth, BusSignal::kBrakeLight) = inputs_.brake_torque_Nm[0] > 0.0 ? 1.0 : 0.0;
+  At(truth, BusSignal::kAbsActive) = abs_active_ ? 1.0 : 0.0;
+  At(truth, BusSignal::kEspActive) = esp_active_ ? 1.0 : 0.0;
+  At(truth, BusSignal::kOilTemperature) = scenario_.coupling.oil_temperature_degC;
+  // frames every period, decoded (the DBC's quantisation) delay periods later, held between
+  bus_->Step(k, truth);
+  const BusValues& seen = bus_->received();
+  for (std::size_t i = 0; i < 4; ++i)
+    in.wheel_speed_rad_s[i] = At(seen, kWheel[i]) / coded_radius_m;
+  in.vehicle_speed_m_s = At(seen, BusSignal::kVehicleSpeed);
+  in.engine_torque_Nm = At(seen, BusSignal::kEngineTorque);
+  in.accelerator = At(seen, BusSignal::kAccelerator);
+  in.brake_light = At(seen, BusSignal::kBrakeLight) != 0.0;
+  in.abs_active = At(seen, BusSignal::kAbsActive) != 0.0;
+  in.esp_active = At(seen, BusSignal::kEspActive) != 0.0;
+  in.oil_temperature_degC = At(seen, BusSignal::kOilTemperature);
+  // the ECU's slip estimate from the wheel speeds as it received them
+  in.slip_speed_rad_s = EcuSlipSpeed_rad_s(dp, in.wheel_speed_rad_s);
+  return in;
+}
+
 void CarSimulation::Log(long k, const DrivelineOutputs& out) {
   std::span<double> row = signals_.Row(static_cast<std::size_t>(k));
   row[kColTime] = static_cast<double>(k) * scenario_.step_s;
@@ -213,11 +280,12 @@ void CarSimulation::Log(long k, const DrivelineOutputs& out) {
   row[kColBrakeLight] = inputs_.brake_torque_Nm[0] > 0.0 ? 1.0 : 0.0;
   row[kColAbs] = abs_active_ ? 1.0 : 0.0;
   row[kColEsp] = esp_active_ ? 1.0 : 0.0;
+  row[kColBusSpeed] = ecu_view_.vehicle_speed_m_s;
+  row[kColBusSlip] = ecu_view_.slip_speed_rad_s;
 }
 
 void CarSimulation::Run() {
   const double h = scenario_.step_s;
-  const DrivelineParams& dp = scenario_.driveline;
   const Schedule& brakes = scenario_.driver.brake_torque_schedule;
   for (long k = 0; k <= steps_total_; ++k) {
     const double t = static_cast<double>(k) * h;
@@ -247,20 +315,10 @@ void CarSimulation::Run() {
     driveline_.SetInputs(inputs_);
     const DrivelineOutputs out0 = driveline_.Evaluate(solver_->state());
 
-    // 1.–2. the ECU: the A/D, the controller on the bus signals, the stepper
-    EcuInputs bus;
-    // the ECU's differential speed from the wheel speeds (propshaft twist neglected)
-    bus.slip_speed_rad_s =
-        dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
-        dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
-    bus.vehicle_speed_m_s = chassis_.Speed_m_s();
-    bus.engine_torque_Nm = out0.engine_torque_Nm;
-    bus.accelerator = inputs_.throttle;
-    bus.wheel_speed_rad_s = out0.wheel_speed_rad_s;
-    bus.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
-    bus.abs_active = abs_active_;
-    bus.esp_active = esp_active_;
-    ecu_.Step(k, out0.pressure_Pa, bus);
+    // 1.–2. the ECU: the bus signals (CAN frames or the truth), the A/D, the controller, the
+    // stepper
+    ecu_view_ = EcuView(k, out0);
+    ecu_.Step(k, out0.pressure_Pa, ecu_view_);
     inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();
     driveline_.SetInputs(inputs_);
     // a discrete jump (a throttle or brake breakpoint, a needle step) restarts CVODE; the

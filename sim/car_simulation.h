@@ -6,7 +6,10 @@
 /// A/D pressure and bus signals (controllers/). One object per run, no global state.
 ///
 /// One macro step h (DESIGN.md, CONVENTIONS.md "one place advances time"):
-///   1. the A/D samples the pressure, the controller samples its inputs (zero-order hold)
+///   1. the bus carries the true signals to the ECU (CAN frames every can.period_s, decoded with
+///      the DBC's quantisation can.delay_samples periods later, held between frames; or the true
+///      values when can.enabled is false); the A/D samples the pressure, the controller samples
+///      its inputs (zero-order hold)
 ///   2. the valve actuator moves toward the command (stepper)
 ///   3. the driver sets throttle, brakes and steering; the chassis reports each wheel's ground
 ///      velocity, load and the road friction under it
@@ -22,6 +25,7 @@
 #include <memory>
 #include <optional>
 
+#include "can/can_bus.h"
 #include "controllers/controller.h"
 #include "driveline/driveline_model.h"
 #include "numerics/cvode_solver.h"
@@ -55,12 +59,15 @@ class CarSimulation {
   const Scenario& scenario() const { return scenario_; }
   /// The accelerator that holds the start speed (before the first throttle breakpoint).
   double cruise_throttle() const { return cruise_throttle_; }
+  /// The CAN bus (null if can.enabled is false): its frames (can.asc) and clamp counts.
+  const CanBus* can_bus() const { return bus_ ? &*bus_ : nullptr; }
 
  private:
   double Throttle(double t_s) const;
   double SteeringWheelAngle(double t_s) const;
   double SpeedHoldThrottle() const;
   void SetGround(DrivelineInputs& in);
+  EcuInputs EcuView(long k, const DrivelineOutputs& out);
   void Log(long k, const DrivelineOutputs& out);
 
   Scenario scenario_;
@@ -70,6 +77,8 @@ class CarSimulation {
   Chassis chassis_;
   DrivelineModel driveline_;
   CouplingEcu ecu_;
+  std::optional<CanBus> bus_;  // the car's CAN bus; empty: the ECU reads the true signals
+  EcuInputs ecu_view_;         // what the ECU was given at the last step (logged)
   std::unique_ptr<CvodeSolver> solver_;
   SignalTable signals_;
   RunHealth health_;

@@ -34,6 +34,8 @@ std::unique_ptr<Controller> MakeScenarioController(const Scenario& s) {
 CouplingEcu::CouplingEcu(const Scenario& s)
     : step_s_(s.step_s),
       oil_temperature_degC_(s.coupling.oil_temperature_degC),
+      // the car's bus carries the oil temperature (can/awdsim.dbc); the bench has no bus
+      oil_temperature_from_bus_(s.kind == "vehicle" && s.can.enabled),
       adc_every_(Ratio(s.coupling.adc_period_s, s.step_s)),
       controller_every_(Ratio(s.controller.sample_time_s, s.step_s)),
       stepper_every_(Ratio(s.coupling.stepper_step_period_s, s.step_s)),
@@ -88,7 +90,7 @@ void CouplingEcu::Step(long k, double pressure_Pa, EcuInputs bus) {
   if (k % controller_every_ == 0) {
     bus.time_s = static_cast<double>(k) * step_s_;
     bus.pressure_measured_Pa = sensor_.Measured_Pa();
-    bus.oil_temperature_degC = oil_temperature_degC_;
+    if (!oil_temperature_from_bus_) bus.oil_temperature_degC = oil_temperature_degC_;
     bus.stepper_position_steps = valve_.stepper().PositionSteps();
     // after a fault the controller is not called again: the valve stays safe
     if (!controller_faulted_) {

@@ -39,8 +39,9 @@ class CouplingEcu {
   void Reset(double pressure_Pa);
 
   /// Macro step k (t = k·step_s): 1. the A/D samples pressure_Pa; the controller steps on
-  /// `bus` (its time, pressure reading and stepper position are filled in here) and commands
-  /// the valve; 2. the stepper moves the needle. Allocates nothing (except to log a fault).
+  /// `bus` (its time, pressure reading and stepper position are filled in here, and the oil
+  /// temperature unless the car's CAN bus carries it) and commands the valve; 2. the stepper
+  /// moves the needle. Allocates nothing (except to log a fault).
   /// Throws SimulationError on a controller fault unless controller.on_fault is continue.
   void Step(long k, double pressure_Pa, EcuInputs bus);
 
@@ -63,6 +64,7 @@ class CouplingEcu {
 
   double step_s_;
   double oil_temperature_degC_;
+  bool oil_temperature_from_bus_;
   long adc_every_, controller_every_, stepper_every_;
   PressureSensorChain sensor_;
   ValveActuator valve_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "can/asc_log.h"
 #include "output/csv_writer.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
@@ -71,6 +72,20 @@ std::string Quoted(const std::string& text) {
   return out + "\"";
 }
 
+// a line on the bus's clamps, if a true value left its DBC range
+std::string CanSummary(const CarSimulation& car) {
+  const CanBus* bus = car.can_bus();
+  if (bus == nullptr) return "";
+  std::string out;
+  for (std::size_t i = 0; i < kBusSignalCount; ++i) {
+    const long n = bus->clamped_encodings()[i];
+    if (n == 0) continue;
+    out += (out.empty() ? "" : ", ") + std::string(kBusSignalNames[i]) + " " + std::to_string(n);
+  }
+  return out.empty() ? out
+                     : "  CAN: frames clamped to the DBC's range (signal frames): " + out + "\n";
+}
+
 }  // namespace
 
 std::string EventsCsv(const std::vector<RunEvent>& events) {
@@ -108,11 +123,13 @@ RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
       files->metrics_json = CarMetricsJson(car, report.car_metrics, report.metric_list);
       files->resolved_yaml = DumpResolvedYaml(scenario);
       files->events_csv = EventsCsv(report.events);
+      if (scenario.can.asc_log && car.can_bus() != nullptr)
+        files->can_asc = AscLog(car.can_bus()->frames());
     }
     report.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    report.summary =
-        CarSummary(car, report.car_metrics, report.wall_time_s) + EventLines(report.events);
+    report.summary = CarSummary(car, report.car_metrics, report.wall_time_s) + CanSummary(car) +
+                     EventLines(report.events);
     return report;
   }
   BenchSimulation sim(scenario);
@@ -142,9 +159,12 @@ RunReport RunScenario(const Scenario& scenario, const std::string& out_dir) {
   dir.Add("metrics.json", std::move(files.metrics_json));
   dir.Add("scenario.resolved.yaml", std::move(files.resolved_yaml));
   dir.Add("events.csv", std::move(files.events_csv));
+  const bool asc = !files.can_asc.empty();
+  if (asc) dir.Add("can.asc", std::move(files.can_asc));
   dir.Commit();
-  report.summary +=
-      "  wrote " + out_dir + "/{timeseries.csv,metrics.json,scenario.resolved.yaml,events.csv}\n";
+  report.summary += "  wrote " + out_dir +
+                    "/{timeseries.csv,metrics.json,scenario.resolved.yaml,events.csv" +
+                    (asc ? ",can.asc" : "") + "}\n";
   return report;
 }
 

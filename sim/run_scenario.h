@@ -19,6 +19,7 @@ struct RunFiles {
   std::string metrics_json;
   std::string resolved_yaml;
   std::string events_csv;  ///< time_s,source,message; the header alone when nothing happened
+  std::string can_asc;  ///< kind vehicle with can.asc_log: the bus frames (Vector ASC); else empty
 };
 
 struct RunReport {

@@ -25,3 +25,17 @@ add_dependencies(plugin_cli_test awdsim awdsim_plugin_pi awdsim_plugin_builtin_p
 awdsim_test(sweep_cli_test SOURCES sweep_cli_test.cc DEPS awdsim_common)
 target_compile_definitions(sweep_cli_test PRIVATE AWDSIM_EXE="$<TARGET_FILE:awdsim>")
 add_dependencies(sweep_cli_test awdsim)
+
+# the CAN bus in the car (can/): delay, quantisation, and its effect on a bus-reading controller
+awdsim_test(can_car_tests SOURCES can_car_test.cc DEPS awdsim_sim)
+
+# python-can (Debian python3-can) reads a run's can.asc back; skipped (exit 77) only if the
+# module is missing. /usr/bin/python3: the interpreter that sees Debian's packages.
+find_program(AWDSIM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT AWDSIM_DEBIAN_PYTHON)
+  find_program(AWDSIM_DEBIAN_PYTHON NAMES python3)
+endif()
+add_test(NAME can_asc_python_reads_back
+  COMMAND ${AWDSIM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/can_asc_test.py
+          $<TARGET_FILE:awdsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/can_asc_run)
+set_tests_properties(can_asc_python_reads_back PROPERTIES SKIP_RETURN_CODE 77)
