@@ -124,10 +124,10 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run one scenario and write timeseries.csv, metrics.json, scenario.resolved.yaml and\n"
-      "events.csv (controller faults) into --out (default out/<scenario name>/), then print\n"
-      "a short summary. The files are written only if the whole run succeeds; earlier\n"
-      "results are never half-overwritten.");
+      "Run one scenario and write timeseries.csv, metrics.json, scenario.resolved.yaml,\n"
+      "events.csv (controller faults) and, with can.asc_log, can.asc into --out (default\n"
+      "out/<scenario name>/), then print a short summary. The files are written only if the\n"
+      "whole run succeeds; earlier results are never half-overwritten.");
   run->add_option("SCENARIO", scenario_path, "scenario file (.yaml)")->required();
   run->add_option("--out", out_dir, "output folder (default: out/<name>/)");
   run->add_option("--set", overrides,

@@ -94,9 +94,9 @@ TEST(CarBus, DoesNotTouchThePhysics) {
 // pi_scheduled reads the ECU's slip estimate (its K interval) from the bus. Its launch moves
 // with the bus only by what the delay explains: the command comes from the same signals d
 // periods later, so the torque build-up may be later by at most (d + 1) periods (the delay plus
-// one frame phase); quantisation alone (0.01 km/h, ~0.03 rad/s on the slip estimate, well inside
-// the schedule's 25 % hysteresis) moves it by less than one controller period; the stationary
-// values (pressure, torque share) do not depend on a delay and move by less than 0.5 %.
+// one frame phase); quantisation alone (0.01 km/h, <= 0.018 rad/s on the slip estimate, well
+// inside the schedule's 25 % hysteresis) moves it by less than one controller period; the
+// stationary values (pressure, torque share) do not depend on a delay: within 0.5 %.
 TEST(CarBus, PiScheduledLaunchMovesOnlyByTheDelay) {
   const std::vector<std::string> pi = {"duration_s=3", "controller.type=pi_scheduled",
                                        "controller.pressure_setpoint_schedule=[[0,3e5],[0.5,3e6]]"};
