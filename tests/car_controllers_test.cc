@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "bench_test_util.h"
-#include "scenarios/scenario_fields.h"
 #include "sim/car_simulation.h"
 
 namespace awdsim {
@@ -43,12 +42,10 @@ ControlledRun RunCar(const std::string& file, const std::vector<std::string>& ov
   return r;
 }
 
-// the bus delay in controller samples the scenario asks for; 0 while the bus has no delay key
-// TODO(can): the CAN helper adds can.delay_samples; this reads it once it exists (frames of
-// one controller period, 10 ms, are assumed: adjust if the bus gets its own frame period)
-long BusDelaySamples(const Scenario& s) {
-  const FieldSpec* f = FindField("can.delay_samples");
-  return f == nullptr ? 0 : std::stol(FormatFieldValue(*f, s));
+// the CAN bus's delay (can/can_bus.h): a frame reaches the ECU can.delay_samples periods after
+// it is sent; the frames and the controller both run every 10 ms from t = 0, in phase
+double BusDelay_s(const Scenario& s) {
+  return s.can.enabled ? s.can.delay_samples * s.can.period_s : 0.0;
 }
 
 std::size_t RowAt(const ControlledRun& r, double t_s) {
@@ -68,7 +65,7 @@ TEST(CarControllers, AbsOpensTheValveWithinOneControllerPeriod) {
     const ControllerParams& c = r.scenario.controller;
     const CouplingParams& cp = r.scenario.coupling;
     const double h_c = c.sample_time_s;
-    const double deadline = t_abs + h_c * static_cast<double>(1 + BusDelaySamples(r.scenario));
+    const double deadline = t_abs + h_c + BusDelay_s(r.scenario);
     // before: the valve is well shut at full throttle (else the test could not fail)
     const std::size_t before = RowAt(r, t_abs) - 1;
     EXPECT_GT(r.stiffness[before], 5.0 * cp.table_stiffness_min_Pa_s_m3) << file;
@@ -96,8 +93,11 @@ TEST(CarControllers, AbsOpensTheValveWithinOneControllerPeriod) {
 // ratios (gear 2 and 3), at every controller sample: the ECU knows the gear the car drives in
 TEST(CarControllers, TorqueShareSetpointFollowsTheEngineTorque) {
   for (int gear : {2, 3}) {
-    const ControlledRun r = RunCar("launch_tarmac_2nd_30kmh_pi_scheduled.yaml",
-                                   {"duration_s=2", "driveline.gear=" + std::to_string(gear)});
+    // the set-point law against the true engine torque: the bus's delay and 0.5 Nm steps are
+    // tested in can_car_test.cc
+    const ControlledRun r =
+        RunCar("launch_tarmac_2nd_30kmh_pi_scheduled.yaml",
+               {"duration_s=2", "driveline.gear=" + std::to_string(gear), "can.enabled=false"});
     const ControllerParams& c = r.scenario.controller;
     const DrivelineParams& d = r.scenario.driveline;
     const double ratio = d.gear_ratios[static_cast<std::size_t>(gear - 1)] *
@@ -118,13 +118,14 @@ TEST(CarControllers, TorqueShareSetpointFollowsTheEngineTorque) {
 }
 
 // the brake light hands the valve to the existing control: at 15 m/s its brake mode is fully
-// open (above existing_brake_open_speed_m_s), from the sample that sees the light on
+// open (above existing_brake_open_speed_m_s), from the sample that sees the light on: the
+// frame of t = 3 s reaches the ECU can.delay_samples bus periods later
 TEST(CarControllers, BrakingHandsOverToTheExistingControl) {
   const ControlledRun r = RunCar("launch_tarmac_2nd_30kmh_pi_scheduled.yaml",
                                  {"duration_s=3.5", "driver.throttle_schedule=[[0.5, 1], [3, 0]]",
                                   "driver.brake_torque_schedule=[[0, 0], [3, 800]]"});
   const ControllerParams& c = r.scenario.controller;
-  const std::size_t k = RowAt(r, 3.0);
+  const std::size_t k = RowAt(r, 3.0 + BusDelay_s(r.scenario));
   EXPECT_GT(r.cmd[k - 1], 10.0 * c.stiffness_min_Pa_s_m3);  // pressure control had it shut
   for (std::size_t i = k; i < r.t.size(); ++i) {
     ASSERT_EQ(r.cmd[i], c.stiffness_min_Pa_s_m3) << "t = " << r.t[i];
