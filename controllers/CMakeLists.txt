@@ -1,3 +1,5 @@
+add_subdirectory(fmu)
+
 awdsim_library(awdsim_controllers
   SOURCES controller_factory.cc ecu_signals.cc existing_controller.cc gain_schedule.cc
           open_loop_controller.cc p_controller.cc pi_controller.cc pi_scheduled_controller.cc

@@ -18,8 +18,12 @@ void PiController::Reset() {
 }
 
 ValveCommand PiController::Step(const EcuInputs& in) {
+  return StepOnSetpoint(PressureSetpoint_Pa(params_, in), in);
+}
+
+ValveCommand PiController::StepOnSetpoint(double setpoint_Pa, const EcuInputs& in) {
   const double h = params_.sample_time_s;
-  const double r = PressureSetpoint_Pa(params_, in);
+  const double r = setpoint_Pa;
   const double e = r - in.pressure_measured_Pa;
   // integral with the current error (thesis: the sum runs to i = k) and tracking to k − 1
   integral_ += params_.gain_s_m3 * h / params_.integral_time_s * e +

@@ -21,6 +21,10 @@ class PiController final : public Controller {
   explicit PiController(const ControllerParams& params);
   void Reset() override;
   ValveCommand Step(const EcuInputs& in) override;
+  /// One period on the set-point r = setpoint_Pa given by the caller instead of its own,
+  /// the same equations (Step calls it with PressureSetpoint_Pa; the PI packaged as an FMU,
+  /// examples/fmu_pi/, gets r as an input).
+  ValveCommand StepOnSetpoint(double setpoint_Pa, const EcuInputs& in);
 
   double integral_Pa_s_m3() const { return integral_; }
 

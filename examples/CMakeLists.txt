@@ -1,3 +1,4 @@
-# Example controller plugins, built with the project and used by its tests.
+# Example controller plugins and FMUs, built with the project and used by its tests.
 add_subdirectory(plugin_pi)
 add_subdirectory(plugin_builtin_pi)
+add_subdirectory(fmu_pi)

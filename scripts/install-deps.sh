@@ -7,6 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libode-dev libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libzip-dev libpugixml-dev  # FMU import: unzip the archive, read modelDescription.xml
   python3-matplotlib  # awdsim plot (Debian's, for /usr/bin/python3)
   time                # /usr/bin/time -v: peak memory in bench/sweep_throughput.sh
   parallel            # GNU parallel: the sweep test runs shards with it (README, Sweeps)

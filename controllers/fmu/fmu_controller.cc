@@ -1,0 +1,492 @@
+#include "controllers/fmu/fmu_controller.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "controllers/fmu/fmu_error.h"
+#include "controllers/fmu/fmu_library.h"
+#include "controllers/fmu/model_description.h"
+#include "controllers/fmu/unpacked_fmu.h"
+
+namespace awdsim {
+namespace {
+
+using fmu::Causality;
+using fmu::ScalarVariable;
+using fmu::VariableType;
+
+// ---- the ECU signals (interim list; ids index these vectors) ----
+enum InputSignal : int {
+  kInTime,
+  kInPressureMeasured,
+  kInSlipSpeed,
+  kInOilTemperature,
+  kInStepperPosition,
+  kInVehicleSpeed,
+  kInEngineTorque,
+  kInAccelerator,
+  kInWheelSpeedFl,
+  kInWheelSpeedFr,
+  kInWheelSpeedRl,
+  kInWheelSpeedRr,
+  kInBrakeLight,
+  kInAbsActive,
+  kInEspActive,
+  kInPressureSetpoint,
+  kInputSignals
+};
+enum OutputSignal : int { kOutStiffness, kOutSetpoint, kOutPowered, kOutLimited, kOutputSignals };
+
+constexpr const char* kSetpointScheduleKey = "controller.pressure_setpoint_schedule";
+
+double InputValue(int signal, const EcuInputs& in, double setpoint_Pa) {
+  switch (signal) {
+    case kInTime:
+      return in.time_s;
+    case kInPressureMeasured:
+      return in.pressure_measured_Pa;
+    case kInSlipSpeed:
+      return in.slip_speed_rad_s;
+    case kInOilTemperature:
+      return in.oil_temperature_degC;
+    case kInStepperPosition:
+      return in.stepper_position_steps;
+    case kInVehicleSpeed:
+      return in.vehicle_speed_m_s;
+    case kInEngineTorque:
+      return in.engine_torque_Nm;
+    case kInAccelerator:
+      return in.accelerator;
+    case kInWheelSpeedFl:
+      return in.wheel_speed_rad_s[0];
+    case kInWheelSpeedFr:
+      return in.wheel_speed_rad_s[1];
+    case kInWheelSpeedRl:
+      return in.wheel_speed_rad_s[2];
+    case kInWheelSpeedRr:
+      return in.wheel_speed_rad_s[3];
+    case kInBrakeLight:
+      return in.brake_light ? 1.0 : 0.0;
+    case kInAbsActive:
+      return in.abs_active ? 1.0 : 0.0;
+    case kInEspActive:
+      return in.esp_active ? 1.0 : 0.0;
+    case kInPressureSetpoint:
+      return setpoint_Pa;
+    default:
+      std::abort();  // ids come from the lists below only
+  }
+}
+
+int IndexOf(const std::vector<std::string>& names, const std::string& name) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out.empty() ? "(none)" : out;
+}
+
+std::string Text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+const char* StatusName(fmi2Status s) {
+  switch (s) {
+    case fmi2OK:
+      return "fmi2OK";
+    case fmi2Warning:
+      return "fmi2Warning";
+    case fmi2Discard:
+      return "fmi2Discard";
+    case fmi2Error:
+      return "fmi2Error";
+    case fmi2Fatal:
+      return "fmi2Fatal";
+    case fmi2Pending:
+      return "fmi2Pending";
+  }
+  return "an unknown status";
+}
+
+std::string PercentEncodePath(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const unsigned char c : path) {
+    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                       c == '-' || c == '_' || c == '.' || c == '~' || c == '/';
+    if (plain) {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+template <typename Port>
+void Add(Port& port, fmi2ValueReference vr, int signal) {
+  port.bindings.push_back({vr, signal});
+  port.vrs.push_back(vr);
+  port.values.push_back({});
+}
+
+}  // namespace
+
+const std::vector<std::string>& FmuInputSignalNames() {
+  static const std::vector<std::string> names = {"time_s",
+                                                 "pressure_measured_Pa",
+                                                 "slip_speed_rad_s",
+                                                 "oil_temperature_degC",
+                                                 "stepper_position_steps",
+                                                 "vehicle_speed_m_s",
+                                                 "engine_torque_Nm",
+                                                 "accelerator",
+                                                 "wheel_speed_fl_rad_s",
+                                                 "wheel_speed_fr_rad_s",
+                                                 "wheel_speed_rl_rad_s",
+                                                 "wheel_speed_rr_rad_s",
+                                                 "brake_light",
+                                                 "abs_active",
+                                                 "esp_active",
+                                                 "pressure_setpoint_Pa"};
+  return names;
+}
+
+const std::vector<std::string>& FmuOutputSignalNames() {
+  static const std::vector<std::string> names = {"stiffness_cmd_Pa_s_m3", "pressure_setpoint_Pa",
+                                                 "valve_powered", "output_limited"};
+  return names;
+}
+
+FmuController::FmuController(const FmuControllerConfig& config)
+    : fmu_path_(config.fmu_path),
+      sample_time_s_(config.sample_time_s),
+      setpoint_schedule_(config.pressure_setpoint_schedule),
+      output_variable_(kOutputSignals) {
+  unpacked_ = std::make_unique<fmu::UnpackedFmu>(fmu_path_);
+  const fmu::ModelDescription md = fmu::LoadModelDescription(unpacked_->root().string(), fmu_path_);
+  Wire(md, config);
+  PrepareParameters(md, config);
+  library_ =
+      std::make_unique<fmu::FmuLibrary>(unpacked_->root().string(), md.model_identifier, fmu_path_);
+  guid_ = md.guid;
+  instance_name_ = md.model_identifier;
+  resource_uri_ = "file://" + PercentEncodePath((unpacked_->root() / "resources").string());
+  callbacks_.logger = &FmuController::Logger;
+  callbacks_.allocateMemory = &std::calloc;
+  callbacks_.freeMemory = &std::free;
+  callbacks_.stepFinished = nullptr;
+  callbacks_.componentEnvironment = this;
+  instance_ = library_->fmi().Instantiate(instance_name_.c_str(), fmi2CoSimulation, guid_.c_str(),
+                                          resource_uri_.c_str(), &callbacks_, fmi2False, fmi2False);
+  if (instance_ == nullptr) {
+    fmu::Refuse(fmu_path_, fmu::kFmuKey,
+                "fmi2Instantiate returned NULL (guid " + guid_ + ")" +
+                    (last_message_[0] ? std::string("; the FMU said: ") + last_message_ : ""));
+  }
+  try {
+    Initialise();
+  } catch (const FmuFault& e) {
+    // the FMU refused its set-up: bad input (most likely a parameter), not a failed run
+    library_->fmi().FreeInstance(instance_);
+    instance_ = nullptr;
+    fmu::Refuse("", config.parameters.empty() ? fmu::kFmuKey : "controller.parameters",
+                std::string("the FMU's initialisation failed: ") + e.what());
+  }
+}
+
+FmuController::~FmuController() {
+  if (instance_ == nullptr) return;
+  const fmu::Fmi2Functions& f = library_->fmi();
+  if (initialised_ && !failed_) f.Terminate(instance_);
+  if (!fatal_) f.FreeInstance(instance_);
+}
+
+std::string FmuController::unpacked_folder() const { return unpacked_->root().string(); }
+
+void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerConfig& config) {
+  const std::vector<std::string>& in_names = FmuInputSignalNames();
+  const std::vector<std::string>& out_names = FmuOutputSignalNames();
+  // explicit map entries first: they must name a variable of the FMU and a signal of awdsim
+  std::vector<std::string> mapped_variables;
+  auto connect = [&](const ScalarVariable& v, int signal, const std::string& key) {
+    if (v.type == VariableType::kOther) {
+      fmu::Refuse("", key,
+                  "FMU variable '" + v.name + "' is of type " + v.type_text +
+                      "; only Real, Integer and Boolean variables can be connected");
+    }
+    if (v.causality == Causality::kInput) {
+      if (v.type == VariableType::kReal) Add(real_in_, v.value_reference, signal);
+      if (v.type == VariableType::kInteger) Add(int_in_, v.value_reference, signal);
+      if (v.type == VariableType::kBoolean) Add(bool_in_, v.value_reference, signal);
+      if (signal == kInPressureSetpoint) reads_setpoint_ = true;
+      return;
+    }
+    if (!output_variable_[signal].empty()) {
+      fmu::Refuse("", key,
+                  "ECU output '" + out_names[signal] + "' is already connected to FMU output '" +
+                      output_variable_[signal] + "'");
+    }
+    output_variable_[signal] = v.name;
+    if (v.type == VariableType::kReal) Add(real_out_, v.value_reference, signal);
+    if (v.type == VariableType::kInteger) Add(int_out_, v.value_reference, signal);
+    if (v.type == VariableType::kBoolean) Add(bool_out_, v.value_reference, signal);
+  };
+  for (const auto& [variable, signal_name] : config.fmu_map) {
+    const std::string key = "controller.fmu_map." + variable;
+    const ScalarVariable* v = md.Find(variable);
+    if (v == nullptr) {
+      std::vector<std::string> ports;
+      for (const ScalarVariable& sv : md.variables) {
+        if (sv.causality == Causality::kInput || sv.causality == Causality::kOutput) {
+          ports.push_back(sv.name);
+        }
+      }
+      fmu::Refuse("", key,
+                  "the FMU " + fmu_path_ + " has no variable '" + variable +
+                      "'; its inputs and outputs: " + Join(ports));
+    }
+    if (v->causality != Causality::kInput && v->causality != Causality::kOutput) {
+      fmu::Refuse("", key,
+                  "FMU variable '" + variable + "' has causality '" + v->causality_text +
+                      "'; only inputs and outputs can be mapped (set parameters with "
+                      "controller.parameters)");
+    }
+    const bool input = v->causality == Causality::kInput;
+    const std::vector<std::string>& names = input ? in_names : out_names;
+    const int signal = IndexOf(names, signal_name);
+    if (signal < 0) {
+      fmu::Refuse("", key,
+                  "'" + signal_name + "' is not an ECU " + (input ? "input" : "output") +
+                      " signal; the FMU's " + (input ? "input" : "output") + " '" + variable +
+                      "' can be wired to: " + Join(names));
+    }
+    connect(*v, signal, key);
+    mapped_variables.push_back(variable);
+  }
+  // then by name; an input nothing connects is refused
+  for (const ScalarVariable& v : md.variables) {
+    if (v.causality != Causality::kInput && v.causality != Causality::kOutput) continue;
+    if (IndexOf(mapped_variables, v.name) >= 0) continue;
+    const bool input = v.causality == Causality::kInput;
+    const int signal = IndexOf(input ? in_names : out_names, v.name);
+    if (signal >= 0) {
+      connect(v, signal, "controller.fmu_map");
+    } else if (input) {
+      fmu::Refuse("", "controller.fmu_map",
+                  "the FMU input '" + v.name + "' of " + fmu_path_ +
+                      " is not connected: no ECU signal has its name; map it with "
+                      "controller.fmu_map: {" +
+                      v.name + ": <signal>}, one of: " + Join(in_names));
+    }
+  }
+  if (output_variable_[kOutStiffness].empty()) {
+    std::vector<std::string> outputs;
+    for (const ScalarVariable& sv : md.variables) {
+      if (sv.causality == Causality::kOutput) outputs.push_back(sv.name);
+    }
+    fmu::Refuse(fmu_path_, fmu::kFmuKey,
+                "the FMU has no output connected to 'stiffness_cmd_Pa_s_m3' (by that name or "
+                "through controller.fmu_map); its outputs: " +
+                    Join(outputs));
+  }
+  if (reads_setpoint_ && setpoint_schedule_.empty()) {
+    fmu::Refuse("", kSetpointScheduleKey,
+                "required key is missing (needed because an input of the FMU reads "
+                "pressure_setpoint_Pa)");
+  }
+}
+
+void FmuController::PrepareParameters(const fmu::ModelDescription& md,
+                                      const FmuControllerConfig& config) {
+  for (const auto& [name, value] : config.parameters) {
+    const std::string key = "controller.parameters." + name;
+    const ScalarVariable* v = md.Find(name);
+    if (v == nullptr || v->causality != Causality::kParameter) {
+      std::vector<std::string> params;
+      for (const ScalarVariable& sv : md.variables) {
+        if (sv.causality == Causality::kParameter) params.push_back(sv.name);
+      }
+      fmu::Refuse("", key,
+                  (v == nullptr ? "the FMU " + fmu_path_ + " has no variable '" + name + "'"
+                                : "FMU variable '" + name + "' has causality '" +
+                                      v->causality_text + "', not parameter") +
+                      "; its parameters: " + Join(params));
+    }
+    if (!std::isfinite(value)) {
+      fmu::Refuse("", key, "value " + Text(value) + " is not finite");
+    }
+    switch (v->type) {
+      case VariableType::kReal:
+        real_par_.vrs.push_back(v->value_reference);
+        real_par_.values.push_back(value);
+        break;
+      case VariableType::kInteger:
+        if (value != std::floor(value) ||
+            std::fabs(value) > std::numeric_limits<fmi2Integer>::max()) {
+          fmu::Refuse("", key,
+                      "FMU parameter '" + name + "' is an Integer; " + Text(value) +
+                          " is not an integer in range");
+        }
+        int_par_.vrs.push_back(v->value_reference);
+        int_par_.values.push_back(static_cast<fmi2Integer>(value));
+        break;
+      case VariableType::kBoolean:
+        if (value != 0.0 && value != 1.0) {
+          fmu::Refuse("", key,
+                      "FMU parameter '" + name + "' is a Boolean; give 0 or 1, not " + Text(value));
+        }
+        bool_par_.vrs.push_back(v->value_reference);
+        bool_par_.values.push_back(value != 0.0 ? fmi2True : fmi2False);
+        break;
+      case VariableType::kOther:
+        fmu::Refuse("", key,
+                    "FMU parameter '" + name + "' is of type " + v->type_text +
+                        "; only Real, Integer and Boolean parameters can be set");
+    }
+  }
+}
+
+void FmuController::Initialise() {
+  const fmu::Fmi2Functions& f = library_->fmi();
+  initialised_ = false;
+  Check(f.SetupExperiment(instance_, fmi2False, 0.0, 0.0, fmi2False, 0.0), "fmi2SetupExperiment",
+        0.0);
+  // parameters between instantiation and initialisation (FMI 2.0 ch. 4.2.4, state Instantiated)
+  if (!real_par_.vrs.empty()) {
+    Check(f.SetReal(instance_, real_par_.vrs.data(), real_par_.vrs.size(), real_par_.values.data()),
+          "fmi2SetReal (parameters)", 0.0);
+  }
+  if (!int_par_.vrs.empty()) {
+    Check(f.SetInteger(instance_, int_par_.vrs.data(), int_par_.vrs.size(), int_par_.values.data()),
+          "fmi2SetInteger (parameters)", 0.0);
+  }
+  if (!bool_par_.vrs.empty()) {
+    Check(f.SetBoolean(instance_, bool_par_.vrs.data(), bool_par_.vrs.size(),
+                       bool_par_.values.data()),
+          "fmi2SetBoolean (parameters)", 0.0);
+  }
+  Check(f.EnterInitializationMode(instance_), "fmi2EnterInitializationMode", 0.0);
+  Check(f.ExitInitializationMode(instance_), "fmi2ExitInitializationMode", 0.0);
+  initialised_ = true;
+}
+
+void FmuController::Reset() {
+  const fmu::Fmi2Functions& f = library_->fmi();
+  if (fatal_) {
+    throw FmuFault(fmu_path_ + ": the FMU reported fmi2Fatal earlier and cannot be reset");
+  }
+  Check(f.Reset(instance_), "fmi2Reset", 0.0);
+  failed_ = false;
+  Initialise();
+}
+
+ValveCommand FmuController::Step(const EcuInputs& in) {
+  const fmu::Fmi2Functions& f = library_->fmi();
+  const double t = in.time_s;
+  const double setpoint_Pa = reads_setpoint_ ? setpoint_schedule_.ValueAt(t) : 0.0;
+  // inputs, held by the FMU over [t, t + h)
+  for (std::size_t i = 0; i < real_in_.bindings.size(); ++i) {
+    real_in_.values[i] = InputValue(real_in_.bindings[i].signal, in, setpoint_Pa);
+  }
+  for (std::size_t i = 0; i < int_in_.bindings.size(); ++i) {
+    const double v = InputValue(int_in_.bindings[i].signal, in, setpoint_Pa);
+    int_in_.values[i] = static_cast<fmi2Integer>(std::lround(v));
+  }
+  for (std::size_t i = 0; i < bool_in_.bindings.size(); ++i) {
+    const double v = InputValue(bool_in_.bindings[i].signal, in, setpoint_Pa);
+    bool_in_.values[i] = v != 0.0 ? fmi2True : fmi2False;
+  }
+  if (!real_in_.vrs.empty()) {
+    Check(f.SetReal(instance_, real_in_.vrs.data(), real_in_.vrs.size(), real_in_.values.data()),
+          "fmi2SetReal", t, true);
+  }
+  if (!int_in_.vrs.empty()) {
+    Check(f.SetInteger(instance_, int_in_.vrs.data(), int_in_.vrs.size(), int_in_.values.data()),
+          "fmi2SetInteger", t, true);
+  }
+  if (!bool_in_.vrs.empty()) {
+    Check(f.SetBoolean(instance_, bool_in_.vrs.data(), bool_in_.vrs.size(), bool_in_.values.data()),
+          "fmi2SetBoolean", t, true);
+  }
+  Check(f.DoStep(instance_, t, sample_time_s_, fmi2True), "fmi2DoStep", t, true);
+  // outputs at the end of the step: the command for [t, t + h)
+  if (!real_out_.vrs.empty()) {
+    Check(f.GetReal(instance_, real_out_.vrs.data(), real_out_.vrs.size(), real_out_.values.data()),
+          "fmi2GetReal", t, true);
+  }
+  if (!int_out_.vrs.empty()) {
+    Check(f.GetInteger(instance_, int_out_.vrs.data(), int_out_.vrs.size(), int_out_.values.data()),
+          "fmi2GetInteger", t, true);
+  }
+  if (!bool_out_.vrs.empty()) {
+    Check(f.GetBoolean(instance_, bool_out_.vrs.data(), bool_out_.vrs.size(),
+                       bool_out_.values.data()),
+          "fmi2GetBoolean", t, true);
+  }
+  double out[kOutputSignals] = {NAN, NAN, NAN, NAN};
+  for (std::size_t i = 0; i < real_out_.bindings.size(); ++i) {
+    const int s = real_out_.bindings[i].signal;
+    out[s] = real_out_.values[i];
+    if (!std::isfinite(out[s])) {
+      throw FmuFault(fmu_path_ + ": at t = " + Text(t) + " s the FMU output '" +
+                     output_variable_[s] + "' (ECU " + FmuOutputSignalNames()[s] + ") is " +
+                     Text(out[s]));
+    }
+  }
+  for (std::size_t i = 0; i < int_out_.bindings.size(); ++i) {
+    out[int_out_.bindings[i].signal] = int_out_.values[i];
+  }
+  for (std::size_t i = 0; i < bool_out_.bindings.size(); ++i) {
+    out[bool_out_.bindings[i].signal] = bool_out_.values[i] != fmi2False ? 1.0 : 0.0;
+  }
+  ValveCommand command;
+  command.stiffness_cmd_Pa_s_m3 = out[kOutStiffness];
+  // the set-point for the log: the FMU's own, else the one it was given, else none
+  command.pressure_setpoint_Pa = !std::isnan(out[kOutSetpoint]) ? out[kOutSetpoint]
+                                 : reads_setpoint_              ? setpoint_Pa
+                                                                : NAN;
+  command.valve_powered = std::isnan(out[kOutPowered]) || out[kOutPowered] != 0.0;
+  command.output_limited = !std::isnan(out[kOutLimited]) && out[kOutLimited] != 0.0;
+  return command;
+}
+
+void FmuController::Check(fmi2Status status, const char* function, double time_s, bool in_step) {
+  // a step that cannot be completed (discard) or is not finished (pending) is a failure too
+  const bool bad = status == fmi2Error || status == fmi2Fatal ||
+                   (in_step && (status == fmi2Discard || status == fmi2Pending)) ||
+                   status > fmi2Pending || status < fmi2OK;
+  if (!bad) return;
+  if (status == fmi2Error) failed_ = true;
+  if (status == fmi2Fatal) fatal_ = failed_ = true;
+  std::string message = fmu_path_ + ": " + function + " returned " + StatusName(status) +
+                        " at t = " + Text(time_s) + " s";
+  if (last_message_[0] != '\0') message += "; the FMU said: " + std::string(last_message_);
+  throw FmuFault(message);
+}
+
+void FmuController::Logger(fmi2ComponentEnvironment env, fmi2String /*instance*/, fmi2Status status,
+                           fmi2String /*category*/, fmi2String message, ...) {
+  auto* self = static_cast<FmuController*>(env);
+  if (self == nullptr || message == nullptr) return;
+  // keep the latest warning or error for the report; OK-level chatter is dropped
+  if (status == fmi2OK) return;
+  va_list args;
+  va_start(args, message);
+  std::vsnprintf(self->last_message_, sizeof self->last_message_, message, args);
+  va_end(args);
+}
+
+}  // namespace awdsim
