@@ -5,9 +5,10 @@ awdsim_library(awdsim_controllers
           open_loop_controller.cc p_controller.cc pi_controller.cc pi_scheduled_controller.cc
           setpoint.cc setpoint_handover.cc three_point_controller.cc
           plugin_controller.cc builtin_adapter.cc
-  DEPS awdsim_common ${CMAKE_DL_LIBS})
+  DEPS awdsim_common awdsim_fmu ${CMAKE_DL_LIBS})
 # position-independent, so a built-in can also be linked into a plugin (examples/plugin_builtin_pi)
-set_target_properties(awdsim_controllers awdsim_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(awdsim_controllers awdsim_common awdsim_fmu
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(controllers_test

@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "controllers/controller.h"
 #include "controllers/existing_controller.h"
+#include "controllers/fmu/fmu_controller.h"
 #include "controllers/open_loop_controller.h"
 #include "controllers/p_controller.h"
 #include "controllers/pi_controller.h"
@@ -107,9 +108,7 @@ std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
   if (params.type == "plugin") {
     return LoadPluginController(params.library, params, params.parameters);
   }
-  if (params.type == "fmu") {
-    Refuse("controller.type", "'" + params.type + "' controllers are not available in this build");
-  }
+  if (params.type == "fmu") return std::make_unique<FmuController>(FmuConfigFrom(params));
   // the loader admits only the types above: anything else is a programming error
   std::fprintf(stderr, "awdsim: internal error: unknown controller type '%s'\n",
                params.type.c_str());

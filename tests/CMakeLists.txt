@@ -39,3 +39,12 @@ add_test(NAME can_asc_python_reads_back
   COMMAND ${AWDSIM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/can_asc_test.py
           $<TARGET_FILE:awdsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/can_asc_run)
 set_tests_properties(can_asc_python_reads_back PROPERTIES SKIP_RETURN_CODE 77)
+
+# the PI as an FMU (examples/fmu_pi/) through the command line; fmu_test_util crafts the faulty one
+awdsim_test(fmu_cli_test
+  SOURCES fmu_cli_test.cc ${PROJECT_SOURCE_DIR}/controllers/fmu/test/fmu_test_util.cc
+  DEPS awdsim_common PkgConfig::LIBZIP)
+target_compile_definitions(fmu_cli_test PRIVATE AWDSIM_EXE="$<TARGET_FILE:awdsim>"
+  AWDSIM_PI_FMU="${AWDSIM_PI_FMU}" AWDSIM_PI_FMU_XML="${AWDSIM_PI_FMU_XML}"
+  AWDSIM_PI_FMU_FAULTS_SO="$<TARGET_FILE:awdsim_pi_test_faults>")
+add_dependencies(fmu_cli_test awdsim awdsim_pi_fmu awdsim_pi_test_faults)

@@ -3,7 +3,7 @@
 # this library for its factory, not the other way round.
 # Debian 12's libzip CMake config refers to its command-line tools (packages zipcmp, ...),
 # which libzip-dev does not pull in: use pkg-config instead
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)  # GLOBAL: tests/ use it too
 find_package(pugixml REQUIRED)
 
 awdsim_library(awdsim_fmu

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "controllers/ecu_signals.h"
 #include "controllers/fmu/fmu_error.h"
 #include "controllers/fmu/fmu_library.h"
 #include "controllers/fmu/model_description.h"
@@ -18,67 +19,60 @@ using fmu::Causality;
 using fmu::ScalarVariable;
 using fmu::VariableType;
 
-// ---- the ECU signals (interim list; ids index these vectors) ----
-enum InputSignal : int {
-  kInTime,
-  kInPressureMeasured,
-  kInSlipSpeed,
-  kInOilTemperature,
-  kInStepperPosition,
-  kInVehicleSpeed,
-  kInEngineTorque,
-  kInAccelerator,
-  kInWheelSpeedFl,
-  kInWheelSpeedFr,
-  kInWheelSpeedRl,
-  kInWheelSpeedRr,
-  kInBrakeLight,
-  kInAbsActive,
-  kInEspActive,
-  kInPressureSetpoint,
-  kInputSignals
-};
-enum OutputSignal : int { kOutStiffness, kOutSetpoint, kOutPowered, kOutLimited, kOutputSignals };
+// ---- the ECU signals: controllers/ecu_signals.h, plus the set-point input ----
+// Only the header's names and enums are used (not its .cc): awdsim_controllers links this
+// library for its factory, so this library must not need awdsim_controllers' code.
+constexpr int kInPressureSetpoint = static_cast<int>(kEcuInputCount);  // after the ECU's own
+constexpr int kOutStiffness = static_cast<int>(EcuOutput::kStiffnessCmd);
+constexpr int kOutSetpoint = static_cast<int>(EcuOutput::kPressureSetpoint);
+constexpr int kOutPowered = static_cast<int>(EcuOutput::kValvePowered);
+constexpr int kOutLimited = static_cast<int>(EcuOutput::kOutputLimited);
+constexpr int kOutputSignals = static_cast<int>(kEcuOutputCount);
+static_assert(kEcuInputCount == 15 && kEcuOutputCount == 4,
+              "a new ECU signal: add it to InputValue (and ValveCommand's outputs below)");
 
 constexpr const char* kSetpointScheduleKey = "controller.pressure_setpoint_schedule";
 
+double Flag(bool b) { return b ? 1.0 : 0.0; }
+
+// the value of input signal `signal` (an EcuInput, or kInPressureSetpoint)
 double InputValue(int signal, const EcuInputs& in, double setpoint_Pa) {
-  switch (signal) {
-    case kInTime:
+  if (signal == kInPressureSetpoint) return setpoint_Pa;
+  switch (static_cast<EcuInput>(signal)) {
+    case EcuInput::kTime:
       return in.time_s;
-    case kInPressureMeasured:
+    case EcuInput::kPressureMeasured:
       return in.pressure_measured_Pa;
-    case kInSlipSpeed:
+    case EcuInput::kSlipSpeed:
       return in.slip_speed_rad_s;
-    case kInOilTemperature:
+    case EcuInput::kOilTemperature:
       return in.oil_temperature_degC;
-    case kInStepperPosition:
+    case EcuInput::kStepperPosition:
       return in.stepper_position_steps;
-    case kInVehicleSpeed:
+    case EcuInput::kVehicleSpeed:
       return in.vehicle_speed_m_s;
-    case kInEngineTorque:
+    case EcuInput::kEngineTorque:
       return in.engine_torque_Nm;
-    case kInAccelerator:
+    case EcuInput::kAccelerator:
       return in.accelerator;
-    case kInWheelSpeedFl:
+    case EcuInput::kWheelSpeedFl:
       return in.wheel_speed_rad_s[0];
-    case kInWheelSpeedFr:
+    case EcuInput::kWheelSpeedFr:
       return in.wheel_speed_rad_s[1];
-    case kInWheelSpeedRl:
+    case EcuInput::kWheelSpeedRl:
       return in.wheel_speed_rad_s[2];
-    case kInWheelSpeedRr:
+    case EcuInput::kWheelSpeedRr:
       return in.wheel_speed_rad_s[3];
-    case kInBrakeLight:
-      return in.brake_light ? 1.0 : 0.0;
-    case kInAbsActive:
-      return in.abs_active ? 1.0 : 0.0;
-    case kInEspActive:
-      return in.esp_active ? 1.0 : 0.0;
-    case kInPressureSetpoint:
-      return setpoint_Pa;
-    default:
-      std::abort();  // ids come from the lists below only
+    case EcuInput::kBrakeLight:
+      return Flag(in.brake_light);
+    case EcuInput::kAbsActive:
+      return Flag(in.abs_active);
+    case EcuInput::kEspActive:
+      return Flag(in.esp_active);
+    case EcuInput::kCount:
+      break;
   }
+  std::abort();  // ids come from FmuInputSignalNames only
 }
 
 int IndexOf(const std::vector<std::string>& names, const std::string& name) {
@@ -135,6 +129,10 @@ std::string PercentEncodePath(const std::string& path) {
   return out;
 }
 
+std::string WithoutPrefix(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0 ? s.substr(prefix.size()) : s;
+}
+
 template <typename Port>
 void Add(Port& port, fmi2ValueReference vr, int signal) {
   port.bindings.push_back({vr, signal});
@@ -145,29 +143,27 @@ void Add(Port& port, fmi2ValueReference vr, int signal) {
 }  // namespace
 
 const std::vector<std::string>& FmuInputSignalNames() {
-  static const std::vector<std::string> names = {"time_s",
-                                                 "pressure_measured_Pa",
-                                                 "slip_speed_rad_s",
-                                                 "oil_temperature_degC",
-                                                 "stepper_position_steps",
-                                                 "vehicle_speed_m_s",
-                                                 "engine_torque_Nm",
-                                                 "accelerator",
-                                                 "wheel_speed_fl_rad_s",
-                                                 "wheel_speed_fr_rad_s",
-                                                 "wheel_speed_rl_rad_s",
-                                                 "wheel_speed_rr_rad_s",
-                                                 "brake_light",
-                                                 "abs_active",
-                                                 "esp_active",
-                                                 "pressure_setpoint_Pa"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n(kEcuInputNames.begin(), kEcuInputNames.end());
+    n.emplace_back(kSetpointInputName);
+    return n;
+  }();
   return names;
 }
 
 const std::vector<std::string>& FmuOutputSignalNames() {
-  static const std::vector<std::string> names = {"stiffness_cmd_Pa_s_m3", "pressure_setpoint_Pa",
-                                                 "valve_powered", "output_limited"};
+  static const std::vector<std::string> names(kEcuOutputNames.begin(), kEcuOutputNames.end());
   return names;
+}
+
+FmuControllerConfig FmuConfigFrom(const ControllerParams& params) {
+  FmuControllerConfig c;
+  c.fmu_path = params.fmu;
+  c.fmu_map = params.fmu_map;
+  c.parameters = params.parameters;
+  c.sample_time_s = params.sample_time_s;
+  c.pressure_setpoint_schedule = params.pressure_setpoint_schedule;
+  return c;
 }
 
 FmuController::FmuController(const FmuControllerConfig& config)
@@ -202,8 +198,8 @@ FmuController::FmuController(const FmuControllerConfig& config)
     // the FMU refused its set-up: bad input (most likely a parameter), not a failed run
     library_->fmi().FreeInstance(instance_);
     instance_ = nullptr;
-    fmu::Refuse("", config.parameters.empty() ? fmu::kFmuKey : "controller.parameters",
-                std::string("the FMU's initialisation failed: ") + e.what());
+    fmu::Refuse(fmu_path_, config.parameters.empty() ? fmu::kFmuKey : "controller.parameters",
+                "the FMU's initialisation failed: " + WithoutPrefix(e.what(), fmu_path_ + ": "));
   }
 }
 
@@ -223,7 +219,7 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
   std::vector<std::string> mapped_variables;
   auto connect = [&](const ScalarVariable& v, int signal, const std::string& key) {
     if (v.type == VariableType::kOther) {
-      fmu::Refuse("", key,
+      fmu::Refuse(fmu_path_, key,
                   "FMU variable '" + v.name + "' is of type " + v.type_text +
                       "; only Real, Integer and Boolean variables can be connected");
     }
@@ -235,7 +231,7 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
       return;
     }
     if (!output_variable_[signal].empty()) {
-      fmu::Refuse("", key,
+      fmu::Refuse(fmu_path_, key,
                   "ECU output '" + out_names[signal] + "' is already connected to FMU output '" +
                       output_variable_[signal] + "'");
     }
@@ -254,12 +250,12 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
           ports.push_back(sv.name);
         }
       }
-      fmu::Refuse("", key,
-                  "the FMU " + fmu_path_ + " has no variable '" + variable +
-                      "'; its inputs and outputs: " + Join(ports));
+      fmu::Refuse(
+          fmu_path_, key,
+          "the FMU has no variable '" + variable + "'; its inputs and outputs: " + Join(ports));
     }
     if (v->causality != Causality::kInput && v->causality != Causality::kOutput) {
-      fmu::Refuse("", key,
+      fmu::Refuse(fmu_path_, key,
                   "FMU variable '" + variable + "' has causality '" + v->causality_text +
                       "'; only inputs and outputs can be mapped (set parameters with "
                       "controller.parameters)");
@@ -268,7 +264,7 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
     const std::vector<std::string>& names = input ? in_names : out_names;
     const int signal = IndexOf(names, signal_name);
     if (signal < 0) {
-      fmu::Refuse("", key,
+      fmu::Refuse(fmu_path_, key,
                   "'" + signal_name + "' is not an ECU " + (input ? "input" : "output") +
                       " signal; the FMU's " + (input ? "input" : "output") + " '" + variable +
                       "' can be wired to: " + Join(names));
@@ -285,9 +281,9 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
     if (signal >= 0) {
       connect(v, signal, "controller.fmu_map");
     } else if (input) {
-      fmu::Refuse("", "controller.fmu_map",
-                  "the FMU input '" + v.name + "' of " + fmu_path_ +
-                      " is not connected: no ECU signal has its name; map it with "
+      fmu::Refuse(fmu_path_, "controller.fmu_map",
+                  "the FMU input '" + v.name +
+                      "' is not connected: no ECU signal has its name; map it with "
                       "controller.fmu_map: {" +
                       v.name + ": <signal>}, one of: " + Join(in_names));
     }
@@ -303,7 +299,7 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
                     Join(outputs));
   }
   if (reads_setpoint_ && setpoint_schedule_.empty()) {
-    fmu::Refuse("", kSetpointScheduleKey,
+    fmu::Refuse(fmu_path_, kSetpointScheduleKey,
                 "required key is missing (needed because an input of the FMU reads "
                 "pressure_setpoint_Pa)");
   }
@@ -319,14 +315,14 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
       for (const ScalarVariable& sv : md.variables) {
         if (sv.causality == Causality::kParameter) params.push_back(sv.name);
       }
-      fmu::Refuse("", key,
-                  (v == nullptr ? "the FMU " + fmu_path_ + " has no variable '" + name + "'"
+      fmu::Refuse(fmu_path_, key,
+                  (v == nullptr ? "the FMU has no variable '" + name + "'"
                                 : "FMU variable '" + name + "' has causality '" +
                                       v->causality_text + "', not parameter") +
                       "; its parameters: " + Join(params));
     }
     if (!std::isfinite(value)) {
-      fmu::Refuse("", key, "value " + Text(value) + " is not finite");
+      fmu::Refuse(fmu_path_, key, "value " + Text(value) + " is not finite");
     }
     switch (v->type) {
       case VariableType::kReal:
@@ -336,7 +332,7 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
       case VariableType::kInteger:
         if (value != std::floor(value) ||
             std::fabs(value) > std::numeric_limits<fmi2Integer>::max()) {
-          fmu::Refuse("", key,
+          fmu::Refuse(fmu_path_, key,
                       "FMU parameter '" + name + "' is an Integer; " + Text(value) +
                           " is not an integer in range");
         }
@@ -345,14 +341,14 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
         break;
       case VariableType::kBoolean:
         if (value != 0.0 && value != 1.0) {
-          fmu::Refuse("", key,
+          fmu::Refuse(fmu_path_, key,
                       "FMU parameter '" + name + "' is a Boolean; give 0 or 1, not " + Text(value));
         }
         bool_par_.vrs.push_back(v->value_reference);
         bool_par_.values.push_back(value != 0.0 ? fmi2True : fmi2False);
         break;
       case VariableType::kOther:
-        fmu::Refuse("", key,
+        fmu::Refuse(fmu_path_, key,
                     "FMU parameter '" + name + "' is of type " + v->type_text +
                         "; only Real, Integer and Boolean parameters can be set");
     }

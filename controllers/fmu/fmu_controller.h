@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/named_values.h"
 #include "common/schedule.h"
 #include "controllers/controller.h"
 #include "controllers/fmu/fmi2.h"
@@ -54,15 +55,23 @@ class FmuFault : public SimulationError {
 struct FmuControllerConfig {
   std::string fmu_path;  ///< controller.fmu: the .fmu file
   /// controller.fmu_map: FMU variable name -> ECU signal name, in file order
-  std::vector<std::pair<std::string, std::string>> fmu_map;
+  NameMap fmu_map;
   /// controller.parameters: FMU parameter name -> value, in file order
-  std::vector<std::pair<std::string, double>> parameters;
+  NumberMap parameters;
   double sample_time_s{0.01};  ///< h: the communication step
   /// feeds the input signal pressure_setpoint_Pa; required if an FMU input reads it
   Schedule pressure_setpoint_schedule;
 };
 
-/// The ECU signals an FMU can be wired to: names of inputs (what the ECU sees) and outputs.
+/// The scenario's controller keys for type fmu: controller.fmu, fmu_map, parameters,
+/// sample_time_s and pressure_setpoint_schedule.
+FmuControllerConfig FmuConfigFrom(const ControllerParams& params);
+
+/// The input that carries controller.pressure_setpoint_schedule to an FMU.
+inline constexpr const char* kSetpointInputName = "pressure_setpoint_Pa";
+
+/// The signals an FMU can be wired to: inputs are the ECU's (controllers/ecu_signals.h, in its
+/// order) and then kSetpointInputName; outputs are the ECU's outputs.
 const std::vector<std::string>& FmuInputSignalNames();
 const std::vector<std::string>& FmuOutputSignalNames();
 

@@ -2,8 +2,8 @@
 /// @file
 /// How the FMU importer refuses a bad FMU or a bad wiring of one: an InputError at the
 /// scenario key that selects it (`controller.fmu`, `controller.fmu_map.<variable>`,
-/// `controller.parameters.<variable>`), with the file at fault (the .fmu, or the
-/// modelDescription.xml inside it with line and column) where there is one.
+/// `controller.parameters.<variable>`). The file is the .fmu (for the wiring keys: the FMU they
+/// were checked against), or `<fmu>:modelDescription.xml` with line and column.
 
 #include <string>
 

@@ -32,7 +32,7 @@ add_custom_command(
   DEPENDS awdsim_pi ${AWDSIM_PI_FMU_DIR}/modelDescription.xml
   COMMENT "Packing pi.fmu")
 add_custom_target(awdsim_pi_fmu ALL DEPENDS ${AWDSIM_PI_FMU})
-# for the tests: where the FMU and its parts are
+# for tests/: where the FMU is (a cache variable: tests/ is not a child of this folder)
 set(AWDSIM_PI_FMU ${AWDSIM_PI_FMU} CACHE INTERNAL "the PI FMU")
 set(AWDSIM_PI_FMU_XML ${AWDSIM_PI_FMU_DIR}/modelDescription.xml CACHE INTERNAL "its XML")
 

@@ -1,0 +1,158 @@
+// controller.type: fmu from the command line: the project's PI packaged as an FMU
+// (examples/fmu_pi/) against the built-in PI on the bench, byte for byte; a bad FMU is exit 2
+// and a failing one exit 1, with nothing written either way.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "controllers/fmu/test/fmu_test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteFile(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("awdsim_fmu_cli_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result Awdsim(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "_fmu_" + std::to_string(counter++);
+  const fs::path out = dir / ("awdsim_out_" + tag), err = dir / ("awdsim_err_" + tag);
+  const std::string cmd =
+      std::string(AWDSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string Src(const std::string& rel) { return std::string(AWDSIM_SOURCE_DIR) + "/" + rel; }
+
+// scenarios/bench/fmu_pi_10rpm.yaml names the FMU in the README's build folder; this build's
+// FMU may be elsewhere (another build folder), and the loader checks the file's own path before
+// --set replaces it: the test runs a copy of the scenario with this build's FMU in it
+fs::path FmuScenario(const fs::path& dir) {
+  std::string text = ReadFile(Src("scenarios/bench/fmu_pi_10rpm.yaml"));
+  const std::string from = "fmu: ../../build/examples/fmu_pi/pi.fmu";
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "the scenario's fmu line changed";
+  if (at != std::string::npos) text.replace(at, from.size(), "fmu: " + std::string(AWDSIM_PI_FMU));
+  const fs::path path = dir / "fmu_pi_10rpm.yaml";
+  WriteFile(path, text);
+  return path;
+}
+
+TEST(FmuCli, PiFmuRunIsByteIdenticalToTheBuiltinPi) {
+  const fs::path dir = TempDir("identical");
+  const Result builtin =
+      Awdsim("run " + Src("scenarios/bench/pi_10rpm.yaml") + " --out " + (dir / "pi").string());
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
+  const Result fmu =
+      Awdsim("run " + FmuScenario(dir).string() + " --out " + (dir / "fmu").string());
+  ASSERT_EQ(fmu.exit_code, 0) << fmu.err;
+  const std::string a = ReadFile(dir / "pi" / "timeseries.csv");
+  const std::string b = ReadFile(dir / "fmu" / "timeseries.csv");
+  ASSERT_GT(a.size(), 100000u);  // 16 001 rows were written
+  EXPECT_TRUE(a == b) << "the FMU's time series differs from the built-in's";
+  // the step metrics too, apart from the scenario's name and the controller's type
+  std::string ma = ReadFile(dir / "pi" / "metrics.json");
+  std::string mb = ReadFile(dir / "fmu" / "metrics.json");
+  const auto strip = [](std::string s) {
+    return s.substr(s.find("\"definitions\""));  // after "scenario", "kind", "controller"
+  };
+  EXPECT_EQ(strip(ma), strip(mb));
+  // the resolved scenario reproduces the run
+  const Result again = Awdsim("run " + (dir / "fmu" / "scenario.resolved.yaml").string() +
+                              " --out " + (dir / "again").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(ReadFile(dir / "again" / "timeseries.csv") == b);
+}
+
+TEST(FmuCli, ShippedScenarioRunsFromTheReadmeBuildFolder) {
+  // only meaningful when this build is the README's `build/` (CI's), else skipped
+  if (!fs::exists(Src("build/examples/fmu_pi/pi.fmu"))) GTEST_SKIP() << "no build/ folder";
+  const fs::path dir = TempDir("shipped");
+  const Result r = Awdsim("run " + Src("scenarios/bench/fmu_pi_10rpm.yaml") + " --out " +
+                          (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(FmuCli, BadFmuIsExitTwoAndWritesNothing) {
+  const fs::path dir = TempDir("bad");
+  const fs::path scenario = FmuScenario(dir);
+  WriteFile(dir / "text.fmu", "not a zip\n");
+  const fs::path out = dir / "out";
+  const Result r =
+      Awdsim("run " + scenario.string() + " --set controller.fmu=" + (dir / "text.fmu").string() +
+             " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("text.fmu: key 'controller.fmu': not a readable FMU"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // a parameter the FMU does not have
+  const Result p = Awdsim("run " + scenario.string() +
+                          " --set controller.parameters.gain_s_m4=1 --out " + out.string());
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("key 'controller.parameters.gain_s_m4': the FMU has no variable"),
+            std::string::npos)
+      << p.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(FmuCli, FmuFailingInTheRunIsExitOneAndWritesNothing) {
+  // the PI binary built with test faults: fmi2DoStep returns fmi2Error from fault_time_s on
+  const fs::path dir = TempDir("fault");
+  std::string xml = ReadFile(AWDSIM_PI_FMU_XML);
+  xml.replace(xml.find("  </ModelVariables>"), 0,
+              "    <ScalarVariable name=\"fault_mode\" valueReference=\"20\" "
+              "causality=\"parameter\" variability=\"fixed\"><Integer start=\"0\"/>"
+              "</ScalarVariable>\n"
+              "    <ScalarVariable name=\"fault_time_s\" valueReference=\"21\" "
+              "causality=\"parameter\" variability=\"fixed\"><Real start=\"0\"/>"
+              "</ScalarVariable>\n");
+  const std::string fmu =
+      awdsim::fmu::test::MakeFmu(dir.string(), "fault", xml, AWDSIM_PI_FMU_FAULTS_SO);
+  const fs::path out = dir / "out";
+  const Result r = Awdsim("run " + FmuScenario(dir).string() + " --set controller.fmu=" + fmu +
+                          " --set controller.parameters.fault_mode=1"
+                          " --set controller.parameters.fault_time_s=2.5 --out " +
+                          out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("fmi2DoStep returned fmi2Error at t = 2.5 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("test fault: step refused"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
