@@ -93,7 +93,7 @@ std::string Text(double v) {
   return buf;
 }
 
-// the parameters a PiController needs; NaN when they are not usable (logged)
+// the parameters a PiController needs must be usable; else the error is logged
 fmi2Status CheckParameters(Instance* c) {
   if (!(c->gain_s_m3 > 0.0)) return Error(c, "gain_s_m3 = " + Text(c->gain_s_m3) + " must be > 0");
   if (!(c->integral_time_s > 0.0)) {

@@ -226,6 +226,16 @@ TEST(FmuController, RefusesWhatIsNotAnFmuArchive) {
                                 HasSubstr("damaged zip archive")));
 }
 
+TEST(FmuController, RefusesAnEntryThatWouldLeaveItsFolder) {
+  const std::string dir = TestFolder("zip_slip");
+  FmuControllerConfig c = PiFmuConfig();
+  c.fmu_path = dir + "/slip.fmu";
+  WriteZip(c.fmu_path,
+           {{"modelDescription.xml", PiXml(), ""}, {"binaries/../../escaped.txt", "outside", ""}});
+  EXPECT_THAT(Refusal(c), AllOf(HasSubstr("zip entry 'binaries/../../escaped.txt'"),
+                                HasSubstr("outside the archive")));
+}
+
 TEST(FmuController, RefusesAnArchiveWithoutModelDescription) {
   const std::string dir = TestFolder("no_md");
   FmuControllerConfig c = PiFmuConfig();
@@ -344,6 +354,15 @@ TEST(FmuController, AFailedStepIsASimulationErrorWithTheFmusMessage) {
   // an FMU in error can still be reset (FMI 2.0: fmi2Reset is allowed after fmi2Error)
   fmu.Reset();
   EXPECT_NO_THROW(fmu.Step(inputs[0]));
+}
+
+TEST(FmuController, AParameterValueMustFitItsType) {
+  const std::string dir = TestFolder("integer");
+  FmuControllerConfig c = PiFmuConfig();
+  c.fmu_path = MakeFmu(dir, "integer", FaultXml(), AWDSIM_PI_FMU_FAULTS_SO);
+  c.parameters.push_back({"fault_mode", 1.5});
+  EXPECT_THAT(Refusal(c), AllOf(HasSubstr("key 'controller.parameters.fault_mode'"),
+                                HasSubstr("is an Integer; 1.5 is not an integer")));
 }
 
 TEST(FmuController, ANonFiniteOutputIsASimulationError) {
