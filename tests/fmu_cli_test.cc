@@ -36,13 +36,20 @@ void WriteFile(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("awdsim_fmu_cli_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// a fresh folder for one test, removed with its content at the end of the test
+struct ScratchDir {
+  explicit ScratchDir(const std::string& name)
+      : path(fs::temp_directory_path() /
+             ("awdsim_fmu_cli_test_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  fs::path path;
+};
 
 Result Awdsim(const std::string& args) {
   static int counter = 0;
@@ -75,7 +82,8 @@ fs::path FmuScenario(const fs::path& dir) {
 }
 
 TEST(FmuCli, PiFmuRunIsByteIdenticalToTheBuiltinPi) {
-  const fs::path dir = TempDir("identical");
+  const ScratchDir scratch("identical");
+  const fs::path& dir = scratch.path;
   const Result builtin =
       Awdsim("run " + Src("scenarios/bench/pi_10rpm.yaml") + " --out " + (dir / "pi").string());
   ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
@@ -103,14 +111,16 @@ TEST(FmuCli, PiFmuRunIsByteIdenticalToTheBuiltinPi) {
 TEST(FmuCli, ShippedScenarioRunsFromTheReadmeBuildFolder) {
   // only meaningful when this build is the README's `build/` (CI's), else skipped
   if (!fs::exists(Src("build/examples/fmu_pi/pi.fmu"))) GTEST_SKIP() << "no build/ folder";
-  const fs::path dir = TempDir("shipped");
+  const ScratchDir scratch("shipped");
+  const fs::path& dir = scratch.path;
   const Result r = Awdsim("run " + Src("scenarios/bench/fmu_pi_10rpm.yaml") + " --out " +
                           (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(FmuCli, BadFmuIsExitTwoAndWritesNothing) {
-  const fs::path dir = TempDir("bad");
+  const ScratchDir scratch("bad");
+  const fs::path& dir = scratch.path;
   const fs::path scenario = FmuScenario(dir);
   WriteFile(dir / "text.fmu", "not a zip\n");
   const fs::path out = dir / "out";
@@ -133,7 +143,8 @@ TEST(FmuCli, BadFmuIsExitTwoAndWritesNothing) {
 
 TEST(FmuCli, FmuFailingInTheRunIsExitOneAndWritesNothing) {
   // the PI binary built with test faults: fmi2DoStep returns fmi2Error from fault_time_s on
-  const fs::path dir = TempDir("fault");
+  const ScratchDir scratch("fault");
+  const fs::path& dir = scratch.path;
   std::string xml = ReadFile(AWDSIM_PI_FMU_XML);
   xml.replace(xml.find("  </ModelVariables>"), 0,
               "    <ScalarVariable name=\"fault_mode\" valueReference=\"20\" "

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -400,21 +401,26 @@ TEST(FmuController, EachInstanceHasItsOwnFolderRemovedAfterwards) {
   }
   EXPECT_FALSE(std::filesystem::exists(first));
   EXPECT_FALSE(std::filesystem::exists(second));
-  // and a refused FMU leaves nothing behind either (its folder is made, then removed)
+  // and a refused FMU leaves nothing behind either (its folder is made, then removed); in a
+  // $TMPDIR of its own, so FMU tests running in parallel processes do not disturb the count
   const std::string dir = TestFolder("cleanup");
+  const std::string tmp = TestFolder("cleanup_tmp");
+  const char* old_tmpdir = std::getenv("TMPDIR");
+  const std::string saved = old_tmpdir != nullptr ? old_tmpdir : "";
+  ::setenv("TMPDIR", tmp.c_str(), 1);
   FmuControllerConfig c = PiFmuConfig();
   c.fmu_path = MakeFmu(dir, "no_sym", PiXml(), AWDSIM_PI_FMU_NO_DO_STEP_SO);
-  const auto count = [] {
-    int n = 0;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
-      n += e.path().filename().string().rfind("awdsim-fmu-", 0) == 0 ? 1 : 0;
-    }
-    return n;
-  };
-  const int before = count();
   Refusal(c);
-  EXPECT_EQ(count(), before);
+  {
+    FmuController ok(PiFmuConfig());
+    EXPECT_EQ(ok.unpacked_folder().rfind(tmp + "/awdsim-fmu-", 0), 0u) << ok.unpacked_folder();
+  }
+  if (old_tmpdir != nullptr) {
+    ::setenv("TMPDIR", saved.c_str(), 1);
+  } else {
+    ::unsetenv("TMPDIR");
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(tmp));
 }
 
 TEST(FmuController, InstancesInParallelThreadsMatchTheBuiltin) {

@@ -24,9 +24,23 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
+namespace {
+
+// this process's folder for test files, removed when the process ends
+struct ProcessFolder {
+  std::filesystem::path path = std::filesystem::path(::testing::TempDir()) /
+                               ("awdsim_fmu_test_" + std::to_string(::getpid()));
+  ~ProcessFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
 std::string TestFolder(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    ("awdsim_fmu_test_" + std::to_string(::getpid())) / name;
+  static const ProcessFolder process;
+  const std::filesystem::path dir = process.path / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
