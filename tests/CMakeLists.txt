@@ -46,5 +46,6 @@ awdsim_test(fmu_cli_test
   DEPS awdsim_common PkgConfig::LIBZIP)
 target_compile_definitions(fmu_cli_test PRIVATE AWDSIM_EXE="$<TARGET_FILE:awdsim>"
   AWDSIM_PI_FMU="${AWDSIM_PI_FMU}" AWDSIM_PI_FMU_XML="${AWDSIM_PI_FMU_XML}"
+  AWDSIM_PI_FMU_SO="$<TARGET_FILE:awdsim_pi>"
   AWDSIM_PI_FMU_FAULTS_SO="$<TARGET_FILE:awdsim_pi_test_faults>")
 add_dependencies(fmu_cli_test awdsim awdsim_pi_fmu awdsim_pi_test_faults)

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "controllers/fmu/test/fmu_test_util.h"
 
@@ -164,6 +165,51 @@ TEST(FmuCli, FmuFailingInTheRunIsExitOneAndWritesNothing) {
   EXPECT_NE(r.err.find("fmi2DoStep returned fmi2Error at t = 2.5 s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("test fault: step refused"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(FmuCli, FmuWithItsOwnNamesIsWiredByTheScenariosMap) {
+  // the PI binary under other variable names, wired with controller.fmu_map in YAML
+  const ScratchDir scratch("renamed");
+  const fs::path& dir = scratch.path;
+  std::string xml = ReadFile(AWDSIM_PI_FMU_XML);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"pressure_measured_Pa", "y"},
+                                 {"pressure_setpoint_Pa", "r"},
+                                 {"stiffness_cmd_Pa_s_m3", "u"},
+                                 {"output_limited", "clipped"},
+                                 {"gain_s_m3", "K"},
+                                 {"integral_time_s", "Ti"},
+                                 {"tracking_time_s", "Tt"}}) {
+    xml.replace(xml.find("name=\"" + from + "\""), from.size() + 7, "name=\"" + to + "\"");
+  }
+  const std::string fmu =
+      awdsim::fmu::test::MakeFmu(dir.string(), "renamed", xml, AWDSIM_PI_FMU_SO);
+  std::string text = ReadFile(FmuScenario(dir));
+  const std::size_t params = text.find("  parameters:");
+  ASSERT_NE(params, std::string::npos);
+  text = text.substr(0, params) + "  parameters: {K: 9.89e+05, Ti: 0.1632, Tt: 0.03}\n";
+  text.replace(text.find("fmu: /"), 5 + std::string(AWDSIM_PI_FMU).size(), "fmu: " + fmu);
+  WriteFile(dir / "unmapped.yaml", text);
+  WriteFile(dir / "renamed.yaml", text +
+                                      "  fmu_map:\n"
+                                      "    y: pressure_measured_Pa\n"
+                                      "    r: pressure_setpoint_Pa\n"
+                                      "    u: stiffness_cmd_Pa_s_m3\n"
+                                      "    clipped: output_limited\n");
+  const Result builtin =
+      Awdsim("run " + Src("scenarios/bench/pi_10rpm.yaml") + " --out " + (dir / "pi").string());
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
+  const Result r =
+      Awdsim("run " + (dir / "renamed.yaml").string() + " --out " + (dir / "fmu").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(ReadFile(dir / "pi" / "timeseries.csv") == ReadFile(dir / "fmu" / "timeseries.csv"));
+  // without the map the FMU's first input is not connected: bad input, nothing written
+  const Result unmapped =
+      Awdsim("run " + (dir / "unmapped.yaml").string() + " --out " + (dir / "x").string());
+  EXPECT_EQ(unmapped.exit_code, 2);
+  EXPECT_NE(unmapped.err.find("key 'controller.fmu_map': the FMU input 'y' is not connected"),
+            std::string::npos)
+      << unmapped.err;
+  EXPECT_FALSE(fs::exists(dir / "x"));
 }
 
 }  // namespace
