@@ -392,6 +392,8 @@ void FmuController::Reset() {
 ValveCommand FmuController::Step(const EcuInputs& in) {
   const fmu::Fmi2Functions& f = library_->fmi();
   const double t = in.time_s;
+  // after fmi2Error only fmi2Reset or fmi2FreeInstance may be called (FMI 2.0 ch. 2.1.3)
+  if (failed_) throw FmuFault(fmu_path_ + ": the FMU failed earlier; it must be reset first");
   const double setpoint_Pa = reads_setpoint_ ? setpoint_schedule_.ValueAt(t) : 0.0;
   // inputs, held by the FMU over [t, t + h)
   for (std::size_t i = 0; i < real_in_.bindings.size(); ++i) {

@@ -352,7 +352,8 @@ TEST(FmuController, AFailedStepIsASimulationErrorWithTheFmusMessage) {
                 AllOf(HasSubstr("fault.fmu: fmi2DoStep returned fmi2Error at t = 0.5 s"),
                       HasSubstr("the FMU said: test fault: step refused at t = 0.5")));
   }
-  // an FMU in error can still be reset (FMI 2.0: fmi2Reset is allowed after fmi2Error)
+  // an FMU in error is not stepped again, but it can be reset (FMI 2.0 allows fmi2Reset)
+  EXPECT_THROW(fmu.Step(inputs[51]), FmuFault);
   fmu.Reset();
   EXPECT_NO_THROW(fmu.Step(inputs[0]));
 }
