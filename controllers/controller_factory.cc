@@ -14,6 +14,7 @@
 #include "controllers/pi_controller.h"
 #include "controllers/pi_scheduled_controller.h"
 #include "controllers/plugin_controller.h"
+#include "controllers/setpoint.h"
 #include "controllers/setpoint_handover.h"
 #include "controllers/three_point_controller.h"
 
@@ -58,7 +59,9 @@ void CheckControllerParams(const ControllerParams& params) {
            "required key is missing (needed because controller.type is '" + type + "')");
   }
   // the torque ratio the ECU knows: the car master fills it in, a bench scenario must give it
-  if ((type == "existing" || (closed_loop && torque_share)) && !(params.ecu_torque_ratio > 0.0)) {
+  // (an FMU reads the torque-share set-point through its input pressure_setpoint_Pa)
+  const bool reads_torque_share = (closed_loop || type == "fmu") && torque_share;
+  if ((type == "existing" || reads_torque_share) && !(params.ecu_torque_ratio > 0.0)) {
     Refuse("controller.ecu_torque_ratio",
            "required key is missing (needed because controller.type is '" + type + "'" +
                (type == "existing" ? "" : " with controller.setpoint_source 'torque_share'") +
@@ -108,7 +111,15 @@ std::unique_ptr<Controller> MakeController(const ControllerParams& params) {
   if (params.type == "plugin") {
     return LoadPluginController(params.library, params, params.parameters);
   }
-  if (params.type == "fmu") return std::make_unique<FmuController>(FmuConfigFrom(params));
+  if (params.type == "fmu") {
+    FmuControllerConfig fmu = FmuConfigFrom(params);
+    // the car's torque-share set-point, as the built-in loops get it (no hand-over: the FMU
+    // is the whole controller)
+    if (params.setpoint_source == "torque_share") {
+      fmu.setpoint = [params](const EcuInputs& in) { return PressureSetpoint_Pa(params, in); };
+    }
+    return std::make_unique<FmuController>(fmu);
+  }
   // the loader admits only the types above: anything else is a programming error
   std::fprintf(stderr, "awdsim: internal error: unknown controller type '%s'\n",
                params.type.c_str());

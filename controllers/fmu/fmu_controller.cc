@@ -170,6 +170,7 @@ FmuController::FmuController(const FmuControllerConfig& config)
     : fmu_path_(config.fmu_path),
       sample_time_s_(config.sample_time_s),
       setpoint_schedule_(config.pressure_setpoint_schedule),
+      setpoint_(config.setpoint),
       output_variable_(kOutputSignals) {
   unpacked_ = std::make_unique<fmu::UnpackedFmu>(fmu_path_);
   const fmu::ModelDescription md = fmu::LoadModelDescription(unpacked_->root().string(), fmu_path_);
@@ -298,7 +299,7 @@ void FmuController::Wire(const fmu::ModelDescription& md, const FmuControllerCon
                 "through controller.fmu_map); its outputs: " +
                     Join(outputs));
   }
-  if (reads_setpoint_ && setpoint_schedule_.empty()) {
+  if (reads_setpoint_ && !setpoint_ && setpoint_schedule_.empty()) {
     fmu::Refuse(fmu_path_, kSetpointScheduleKey,
                 "required key is missing (needed because an input of the FMU reads "
                 "pressure_setpoint_Pa)");
@@ -394,7 +395,9 @@ ValveCommand FmuController::Step(const EcuInputs& in) {
   const double t = in.time_s;
   // after fmi2Error only fmi2Reset or fmi2FreeInstance may be called (FMI 2.0 ch. 2.1.3)
   if (failed_) throw FmuFault(fmu_path_ + ": the FMU failed earlier; it must be reset first");
-  const double setpoint_Pa = reads_setpoint_ ? setpoint_schedule_.ValueAt(t) : 0.0;
+  const double setpoint_Pa = !reads_setpoint_ ? 0.0
+                             : setpoint_      ? setpoint_(in)
+                                              : setpoint_schedule_.ValueAt(t);
   // inputs, held by the FMU over [t, t + h)
   for (std::size_t i = 0; i < real_in_.bindings.size(); ++i) {
     real_in_.values[i] = InputValue(real_in_.bindings[i].signal, in, setpoint_Pa);

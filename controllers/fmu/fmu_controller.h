@@ -8,10 +8,11 @@
 /// ECU's outputs, by name (an FMU variable named exactly like the signal) or through
 /// `controller.fmu_map` (FMU variable -> signal; it overrides the name). Every input must be
 /// connected; the output stiffness_cmd_Pa_s_m3 must exist, the others are optional. Besides
-/// what the ECU measures, the input `pressure_setpoint_Pa` offers the scenario's
-/// controller.pressure_setpoint_schedule at the ECU clock (what a built-in closed loop
-/// tracks). Real, Integer and Boolean variables connect to any signal: a Boolean is 1 or 0, an
-/// Integer input gets the signal rounded to the nearest integer, any nonzero output is true.
+/// what the ECU measures, the input `pressure_setpoint_Pa` offers the set-point a built-in
+/// closed loop tracks: controller.pressure_setpoint_schedule at the ECU clock, or the car's
+/// torque-share set-point (controller.setpoint_source: torque_share). Real, Integer and Boolean
+/// variables connect to any signal: a Boolean is 1 or 0, an Integer input gets the signal rounded
+/// to the nearest integer, any nonzero output is true.
 ///
 /// Life cycle (FMI 2.0 ch. 4.2.4). Construction: fmi2Instantiate, fmi2SetupExperiment
 /// (start time 0, no stop time), the parameters from `controller.parameters` set,
@@ -26,6 +27,7 @@
 /// output, throw FmuFault (a SimulationError) naming the function, the time and the last
 /// message the FMU logged. Step allocates nothing on the host side (the FMU's own code may).
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -59,8 +61,12 @@ struct FmuControllerConfig {
   /// controller.parameters: FMU parameter name -> value, in file order
   NumberMap parameters;
   double sample_time_s{0.01};  ///< h: the communication step
-  /// feeds the input signal pressure_setpoint_Pa; required if an FMU input reads it
+  /// feeds the input signal pressure_setpoint_Pa at the ECU clock, unless `setpoint` is set;
+  /// one of them is required if an FMU input reads it
   Schedule pressure_setpoint_schedule;
+  /// the set-point from what the ECU sees (the factory passes the car's torque-share set-point,
+  /// controllers/setpoint.h); called once per step, must not allocate
+  std::function<double(const EcuInputs&)> setpoint;
 };
 
 /// The scenario's controller keys for type fmu: controller.fmu, fmu_map, parameters,
@@ -122,6 +128,7 @@ class FmuController final : public Controller {
   std::string fmu_path_;
   double sample_time_s_;
   Schedule setpoint_schedule_;
+  std::function<double(const EcuInputs&)> setpoint_;
   bool reads_setpoint_{false};
   std::unique_ptr<fmu::UnpackedFmu> unpacked_;
   std::unique_ptr<fmu::FmuLibrary> library_;

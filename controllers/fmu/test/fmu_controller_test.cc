@@ -194,6 +194,23 @@ TEST(FmuController, ParametersMustBeParametersOfTheFmu) {
   EXPECT_THAT(Refusal(c), HasSubstr("integral_time_s = nan must be > 0"));
 }
 
+TEST(FmuController, SetpointFunctionFeedsTheSetpointInput) {
+  // as the factory wires the car's torque-share set-point: r from what the ECU sees
+  FmuControllerConfig c = PiFmuConfig();
+  c.pressure_setpoint_schedule = {};
+  c.setpoint = [](const EcuInputs& in) { return 2.0e4 * in.engine_torque_Nm; };
+  FmuController fmu(c);
+  PiController builtin(PiParams());
+  std::vector<EcuInputs> inputs = Inputs(200, 7);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    inputs[k].engine_torque_Nm = 50.0 * static_cast<double>(k % 9);
+    const ValveCommand a = builtin.StepOnSetpoint(2.0e4 * inputs[k].engine_torque_Nm, inputs[k]);
+    const ValveCommand b = fmu.Step(inputs[k]);
+    ASSERT_EQ(a.stiffness_cmd_Pa_s_m3, b.stiffness_cmd_Pa_s_m3) << k;
+    ASSERT_EQ(a.pressure_setpoint_Pa, b.pressure_setpoint_Pa) << k;
+  }
+}
+
 TEST(FmuController, SetpointInputNeedsTheSchedule) {
   FmuControllerConfig c = PiFmuConfig();
   c.pressure_setpoint_schedule = {};
