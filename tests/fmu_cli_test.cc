@@ -165,6 +165,18 @@ TEST(FmuCli, FmuFailingInTheRunIsExitOneAndWritesNothing) {
   EXPECT_NE(r.err.find("fmi2DoStep returned fmi2Error at t = 2.5 s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("test fault: step refused"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  // on_fault: continue finishes the run with the valve held safe and logs the fault
+  const Result c = Awdsim("run " + FmuScenario(dir).string() + " --set controller.fmu=" + fmu +
+                          " --set controller.parameters.fault_mode=1"
+                          " --set controller.parameters.fault_time_s=2.5"
+                          " --set controller.on_fault=continue --out " +
+                          out.string());
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(
+      ReadFile(out / "events.csv")
+          .find("2.5,\"controller fmu\",\"" + fmu + ": fmi2DoStep returned fmi2Error at t = 2.5 s"),
+      std::string::npos)
+      << ReadFile(out / "events.csv");
 }
 
 TEST(FmuCli, FmuWithItsOwnNamesIsWiredByTheScenariosMap) {

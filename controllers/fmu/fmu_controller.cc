@@ -387,10 +387,25 @@ void FmuController::Reset() {
   }
   Check(f.Reset(instance_), "fmi2Reset", 0.0);
   failed_ = false;
+  fault_.clear();
   Initialise();
 }
 
 ValveCommand FmuController::Step(const EcuInputs& in) {
+  ValveCommand safe;
+  safe.stiffness_cmd_Pa_s_m3 = 0.0;  // not used: the unpowered stepper opens the needle
+  safe.pressure_setpoint_Pa = NAN;
+  safe.valve_powered = false;
+  if (!fault_.empty()) return safe;
+  try {
+    return StepOrThrow(in);
+  } catch (const FmuFault& e) {
+    fault_ = e.what();
+    return safe;
+  }
+}
+
+ValveCommand FmuController::StepOrThrow(const EcuInputs& in) {
   const fmu::Fmi2Functions& f = library_->fmi();
   const double t = in.time_s;
   // after fmi2Error only fmi2Reset or fmi2FreeInstance may be called (FMI 2.0 ch. 2.1.3)

@@ -22,14 +22,17 @@
 /// from the inputs at t_k. Reset: fmi2Reset and the initialisation again. Destruction:
 /// fmi2Terminate, fmi2FreeInstance, dlclose, the folder removed.
 ///
-/// Errors. A bad FMU or wiring throws InputError (see fmu_error.h). A call that returns
-/// fmi2Error or fmi2Fatal (or fmi2Discard / fmi2Pending from fmi2DoStep), and a non-finite
-/// output, throw FmuFault (a SimulationError) naming the function, the time and the last
-/// message the FMU logged. Step allocates nothing on the host side (the FMU's own code may).
+/// Errors. A bad FMU or wiring throws InputError (see fmu_error.h). In Step, a call that
+/// returns fmi2Error or fmi2Fatal (or fmi2Discard / fmi2Pending from fmi2DoStep), and a
+/// non-finite output, are a fault naming the function, the time and the last message the FMU
+/// logged: latched in fault_message() for the master (sim/coupling_ecu.h: safe valve, event,
+/// controller.on_fault). Reset failing throws FmuFault (a SimulationError). Step allocates
+/// nothing on the host side unless it records a fault (the FMU's own code may).
 
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -91,7 +94,11 @@ class FmuController final : public Controller {
   FmuController& operator=(const FmuController&) = delete;
 
   void Reset() override;
+  /// One period; a fault (see the file comment) is latched: fault_message() tells it, the
+  /// command is the safe one (valve unpowered, the spring opens the needle) and the FMU is not
+  /// stepped again until Reset.
   ValveCommand Step(const EcuInputs& in) override;
+  std::string_view fault_message() const override { return fault_; }
 
   /// The folder the FMU was unpacked into (removed by the destructor).
   std::string unpacked_folder() const;
@@ -118,6 +125,7 @@ class FmuController final : public Controller {
     std::vector<fmi2Boolean> values;
   };
 
+  ValveCommand StepOrThrow(const EcuInputs& in);
   void Wire(const fmu::ModelDescription& md, const FmuControllerConfig& config);
   void PrepareParameters(const fmu::ModelDescription& md, const FmuControllerConfig& config);
   void Initialise();
@@ -145,6 +153,7 @@ class FmuController final : public Controller {
   BooleanPort bool_in_, bool_out_, bool_par_;
   std::vector<std::string> output_variable_;  // per output signal: the FMU variable, or ""
   char last_message_[512]{};
+  std::string fault_;  // the latched fault of a step, empty while healthy
 };
 
 }  // namespace awdsim

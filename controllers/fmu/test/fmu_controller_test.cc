@@ -351,7 +351,7 @@ std::string FaultXml() {
                  "</ScalarVariable>\n  </ModelVariables>");
 }
 
-TEST(FmuController, AFailedStepIsASimulationErrorWithTheFmusMessage) {
+TEST(FmuController, AFailedStepIsALatchedFaultWithTheFmusMessage) {
   const std::string dir = TestFolder("fault");
   FmuControllerConfig c = PiFmuConfig();
   c.fmu_path = MakeFmu(dir, "fault", FaultXml(), AWDSIM_PI_FMU_FAULTS_SO);
@@ -360,19 +360,23 @@ TEST(FmuController, AFailedStepIsASimulationErrorWithTheFmusMessage) {
   FmuController fmu(c);
   const std::vector<EcuInputs> inputs = Inputs(100, 4);
   // the steps before the fault time run
-  for (int k = 0; k < 50; ++k) fmu.Step(inputs[k]);
-  try {
-    fmu.Step(inputs[50]);
-    FAIL() << "the fault did not surface";
-  } catch (const FmuFault& e) {
-    EXPECT_THAT(std::string(e.what()),
-                AllOf(HasSubstr("fault.fmu: fmi2DoStep returned fmi2Error at t = 0.5 s"),
-                      HasSubstr("the FMU said: test fault: step refused at t = 0.5")));
+  for (int k = 0; k < 50; ++k) {
+    EXPECT_TRUE(fmu.Step(inputs[k]).valve_powered);
+    ASSERT_TRUE(fmu.fault_message().empty());
   }
-  // an FMU in error is not stepped again, but it can be reset (FMI 2.0 allows fmi2Reset)
-  EXPECT_THROW(fmu.Step(inputs[51]), FmuFault);
+  // the failing step: the safe command (stepper unpowered) and the FMU's own words
+  EXPECT_FALSE(fmu.Step(inputs[50]).valve_powered);
+  const std::string why(fmu.fault_message());
+  EXPECT_THAT(why, AllOf(HasSubstr("fault.fmu: fmi2DoStep returned fmi2Error at t = 0.5 s"),
+                         HasSubstr("the FMU said: test fault: step refused at t = 0.5")));
+  // an FMU in error is not stepped again (FMI 2.0 allows only fmi2Reset or fmi2FreeInstance)
+  EXPECT_FALSE(fmu.Step(inputs[51]).valve_powered);
+  EXPECT_EQ(fmu.fault_message(), why);
+  // but it can be reset, and then runs again until the fault time
   fmu.Reset();
-  EXPECT_NO_THROW(fmu.Step(inputs[0]));
+  EXPECT_TRUE(fmu.fault_message().empty());
+  EXPECT_TRUE(fmu.Step(inputs[0]).valve_powered);
+  EXPECT_TRUE(fmu.fault_message().empty());
 }
 
 TEST(FmuController, AParameterValueMustFitItsType) {
@@ -384,7 +388,7 @@ TEST(FmuController, AParameterValueMustFitItsType) {
                                 HasSubstr("is an Integer; 1.5 is not an integer")));
 }
 
-TEST(FmuController, ANonFiniteOutputIsASimulationError) {
+TEST(FmuController, ANonFiniteOutputIsALatchedFault) {
   const std::string dir = TestFolder("nan");
   FmuControllerConfig c = PiFmuConfig();
   c.fmu_path = MakeFmu(dir, "nan", FaultXml(), AWDSIM_PI_FMU_FAULTS_SO);
@@ -393,18 +397,13 @@ TEST(FmuController, ANonFiniteOutputIsASimulationError) {
   FmuController fmu(c);
   const std::vector<EcuInputs> inputs = Inputs(100, 5);
   for (int k = 0; k < 25; ++k) fmu.Step(inputs[k]);
-  EXPECT_THROW(
-      {
-        try {
-          fmu.Step(inputs[25]);
-        } catch (const SimulationError& e) {
-          EXPECT_THAT(std::string(e.what()),
-                      AllOf(HasSubstr("at t = 0.25 s the FMU output 'stiffness_cmd_Pa_s_m3'"),
-                            HasSubstr("is nan")));
-          throw;
-        }
-      },
-      FmuFault);
+  ASSERT_TRUE(fmu.fault_message().empty());
+  const ValveCommand safe = fmu.Step(inputs[25]);
+  EXPECT_FALSE(safe.valve_powered);
+  EXPECT_TRUE(std::isfinite(safe.stiffness_cmd_Pa_s_m3));  // the NaN does not reach the valve
+  EXPECT_THAT(std::string(fmu.fault_message()),
+              AllOf(HasSubstr("at t = 0.25 s the FMU output 'stiffness_cmd_Pa_s_m3'"),
+                    HasSubstr("is nan")));
 }
 
 TEST(FmuController, EachInstanceHasItsOwnFolderRemovedAfterwards) {
