@@ -10,4 +10,8 @@ if(AWDSIM_BUILD_TESTS)
   awdsim_test(scenarios_test
     SOURCES test/scenario_loader_test.cc test/vehicle_scenario_test.cc test/bad_scenarios_test.cc
     DEPS awdsim_scenarios)
+  # the shipped FMU scenario names a build product: the test gives it this build's FMU
+  target_compile_definitions(scenarios_test PRIVATE
+    AWDSIM_BUILD_PI_FMU="${PROJECT_BINARY_DIR}/examples/fmu_pi/pi.fmu")
+  add_dependencies(scenarios_test awdsim_pi_fmu)
 endif()

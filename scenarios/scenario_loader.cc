@@ -160,6 +160,7 @@ struct Locator {
 struct Origin {
   InputLocation where;
   std::vector<InputLocation> points;
+  std::string path_given;  // a path key: the text as given, before resolution
 };
 
 struct Origins {
@@ -699,8 +700,11 @@ std::filesystem::path BaseFolder(const Locator& locator, const InputLocation& wh
 }
 
 // a given file path: resolved, lexically normal, and a readable regular file
-std::string CheckedPath(const std::string& text, const FieldSpec& f, const InputLocation& where,
-                        const Locator& locator) {
+// a given file path, resolved against the scenario file's folder and lexically normal; whether it
+// names a readable file is checked after all --set overrides (CheckPaths), so --set can replace
+// a path that does not exist where the file's author had it
+std::string ResolvedPath(const std::string& text, const FieldSpec& f, const InputLocation& where,
+                         const Locator& locator) {
   const std::string noun(f.file_kind);
   if (text.empty()) Fail(where, "expected the path of a " + noun + ", got an empty string");
   if (std::any_of(text.begin(), text.end(),
@@ -710,8 +714,14 @@ std::string CheckedPath(const std::string& text, const FieldSpec& f, const Input
   }
   std::filesystem::path path(text);
   if (path.is_relative()) path = BaseFolder(locator, where) / path;
-  path = path.lexically_normal();
-  const std::string resolved = path.string();
+  return path.lexically_normal().string();
+}
+
+// the resolved path names a readable regular file (and passes the field's content check)
+void CheckReadablePath(const std::string& resolved, const std::string& text, const FieldSpec& f,
+                       const InputLocation& where) {
+  const std::string noun(f.file_kind);
+  const std::filesystem::path path(resolved);
   const std::string given = resolved == text ? std::string() : " (given as " + Quoted(text) + ")";
   auto fail = [&](const std::string& why) {
     Fail(where, "cannot open " + noun + " '" + Printable(resolved, kMaxQuotedPath) + "'" + given +
@@ -733,7 +743,6 @@ std::string CheckedPath(const std::string& text, const FieldSpec& f, const Input
       Fail(where, "bad " + noun + given + ": " + e.what());
     }
   }
-  return resolved;
 }
 
 // a string or enum value from a plain or quoted scalar
@@ -774,7 +783,8 @@ void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key
         } else if constexpr (std::is_same_v<T, std::string>) {
           const std::string& text = CheckedName(value, f, where);
           if (!f.file_kind.empty()) {
-            access.mut(s) = CheckedPath(text, f, where, locator);
+            access.mut(s) = ResolvedPath(text, f, where, locator);
+            origin.path_given = text;
             return;
           }
           const bool ok = f.allowed.empty() ? MatchesCharset(f.charset, text)
@@ -1268,8 +1278,20 @@ void CheckMetricKinds(const Scenario& s, const Origins& origins, const std::stri
   }
 }
 
+// every path that was given names a readable file (after --set, which may replace it)
+void CheckPaths(const Scenario& s, const Origins& origins) {
+  for (const FieldSpec& f : ScenarioFields()) {
+    if (f.file_kind.empty()) continue;
+    const Origin* given = origins.Find(f.key);
+    const auto* access = std::get_if<FieldAccess<std::string>>(&f.access);
+    if (given == nullptr || access == nullptr || access->get(s).empty()) continue;
+    CheckReadablePath(access->get(s), given->path_given, f, given->where);
+  }
+}
+
 void CheckScenario(const Scenario& s, const Origins& origins, const std::string& file) {
   CheckKinds(s, origins, file);
+  CheckPaths(s, origins);
   CheckMetricKinds(s, origins, file);
   CheckRequired(s, origins, file);
   CheckRelations(s, origins, file);

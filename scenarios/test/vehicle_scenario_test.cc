@@ -194,7 +194,11 @@ TEST(VehicleScenario, ShippedScenarioFilesLoad) {
     for (const auto& entry : fs::directory_iterator(dir)) {
       if (entry.path().extension() != ".yaml") continue;
       ++files;
-      EXPECT_NO_THROW(LoadScenarioFile(entry.path().string())) << entry.path();
+      // an FMU is a build product: this build's, in place of the README's build/ folder
+      std::vector<std::string> overrides;
+      if (entry.path().filename().string().starts_with("fmu_"))
+        overrides.push_back(std::string("controller.fmu=") + AWDSIM_BUILD_PI_FMU);
+      EXPECT_NO_THROW(LoadScenarioFile(entry.path().string(), overrides)) << entry.path();
     }
   }
   EXPECT_GT(files, 0);
@@ -231,6 +235,23 @@ TEST(VehicleTyreFile, AbsolutePathIsKeptAndUnsetIsACommentInTheDump) {
   const std::string dump = DumpResolvedYaml(LoadScenarioString(kMinimalVehicle, "t.yaml"));
   EXPECT_THAT(dump, HasSubstr("\ntyres:\n  # file: unset (= the TNO 205/60 R15, MF 6.2, shipped in "
                               "tyres/data/)\n"));
+}
+
+// a path is checked after the --set overrides: --set can replace one that does not exist (a
+// scenario pointing into someone else's build folder), and a --set path that does not exist is
+// refused at the --set
+TEST(VehicleTyreFile, SetReplacesAMissingPathBeforeItIsChecked) {
+  const std::string file = Car("tyres:\n  file: /no/such/dir/a.tir\n");
+  const std::string tir = test::SourceTyreFile();
+  EXPECT_EQ(LoadScenarioString(file, "t.yaml", {"tyres.file=" + tir}).tyres.file, tir);
+  const InputError from_file = test::LoadError(file);
+  EXPECT_EQ(from_file.where().key, "tyres.file");
+  EXPECT_EQ(from_file.where().file, "t.yaml");
+  EXPECT_THAT(from_file.what(),
+              HasSubstr("cannot open tyre file '/no/such/dir/a.tir': no such file"));
+  const InputError from_set = test::LoadError(file, {"tyres.file=/also/missing.tir"});
+  EXPECT_EQ(from_set.where().file, "--set");
+  EXPECT_THAT(from_set.what(), HasSubstr("'/also/missing.tir': no such file"));
 }
 
 TEST(VehicleTyreFile, MissingUnreadableOrEmptyPathsAreRefusedAtTheKey) {
