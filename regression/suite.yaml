@@ -53,6 +53,8 @@ cases:
     scenario: ../scenarios/bench/pi_10rpm.yaml
   - name: pi_scheduled_10rpm
     scenario: ../scenarios/bench/pi_scheduled_10rpm.yaml
+  - name: existing_10rpm
+    scenario: ../scenarios/bench/existing_10rpm.yaml
   # car launches on tarmac and gravel (thesis ch. 6.4.2, fig. 7-3, 7-4)
   - name: launch_tarmac_2nd_30kmh
     scenario: ../scenarios/vehicle/launch_tarmac_2nd_30kmh.yaml

@@ -24,6 +24,12 @@ struct BenchParams {
   /// ω(t) = slip_speed_rad_s + slip_speed_step_rad_s for t >= slip_speed_step_time_s
   double slip_speed_step_rad_s{0.0};   ///< Δω of the step, any sign, ω + Δω >= 0
   double slip_speed_step_time_s{0.0};  ///< time of the step, >= 0 (ignored if Δω = 0)
+  /// the CAN signals a bus simulator sends the ECU on the bench, constant over the run (thesis
+  /// ch. 6.2: CANalyzer sent "the CAN signals needed by the HLSC" to the bench): what the
+  /// `existing` control and the torque-share set-point read; 0 is a car at rest
+  double bus_engine_torque_Nm{0.0};   ///< engine torque, any sign
+  double bus_vehicle_speed_m_s{0.0};  ///< vehicle speed, >= 0
+  double bus_accelerator{0.0};        ///< accelerator position, [0, 1]
 
   double SlipSpeedAt(double time_s) const {
     return slip_speed_step_rad_s != 0.0 && time_s >= slip_speed_step_time_s

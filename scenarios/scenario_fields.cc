@@ -418,6 +418,15 @@ std::vector<FieldSpec> BuildFields() {
                     "time of the slip speed step (ignored if the step is 0)")
                   .AtLeast(0)
                   .Before("duration_s"));
+  e.push_back(Entry(AWDSIM_FIELD(bench.bus_engine_torque_Nm),
+                    "engine torque a bus simulator sends the ECU (thesis 6.2: CANalyzer)"));
+  e.push_back(Entry(AWDSIM_FIELD(bench.bus_vehicle_speed_m_s),
+                    "vehicle speed a bus simulator sends the ECU")
+                  .AtLeast(0));
+  e.push_back(Entry(AWDSIM_FIELD(bench.bus_accelerator),
+                    "accelerator position a bus simulator sends the ECU")
+                  .AtLeast(0)
+                  .AtMost(1));
 
   // --- vehicle: the chassis (vehicle/vehicle_params.h) ---
   e.push_back(Entry(AWDSIM_FIELD(vehicle.mass_kg), "m: whole car incl. unsprung masses (test mass)")

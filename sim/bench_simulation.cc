@@ -123,7 +123,11 @@ void BenchSimulation::Sample(long k) {
   // 1.–2. the A/D, the controller (on what the bench's ECU sees: the slip speed CANalyzer sets,
   // thesis 6.3.1) and the stepper
   EcuInputs bus;
-  bus.slip_speed_rad_s = scenario_.bench.SlipSpeedAt(static_cast<double>(k) * scenario_.step_s);
+  const BenchParams& bench = scenario_.bench;
+  bus.slip_speed_rad_s = bench.SlipSpeedAt(static_cast<double>(k) * scenario_.step_s);
+  bus.engine_torque_Nm = bench.bus_engine_torque_Nm;
+  bus.vehicle_speed_m_s = bench.bus_vehicle_speed_m_s;
+  bus.accelerator = bench.bus_accelerator;
   ecu_.Step(k, solver_->state()[kPressure], bus);
 }
 

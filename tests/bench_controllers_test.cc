@@ -138,3 +138,31 @@ TEST(BenchP, StationaryErrorMatchesTheLinearisedLoop) {
 
 }  // namespace
 }  // namespace awdsim
+
+namespace awdsim {
+namespace {
+
+// `existing` on the bench, its bus signals from the scenario (thesis 6.2: CANalyzer). It sets
+// the stiffness that gives its wanted pressure p_w at the slip speed it supposes from the
+// vehicle speed, ω_sup = 0.13 rad/m·v. With the ideal chain and its constants equal to the
+// coupling's, the open-loop equilibrium p_f + k·ω·δ is p_w when the bench turns at ω_sup, and
+// p_f + (ω/ω_sup)·(p_w − p_f) at another ω: the stationary error of a control without pressure
+// feedback (thesis ch. 7.2), which the pressure controllers remove. Tolerance 1e-4 relative:
+// 6 s is 60 time constants δ/c of the pressure (residual e^-60) and CVODE's rtol is 1e-6.
+TEST(BenchExisting, ReachesItsWantedPressureOnlyAtTheSupposedSlipSpeed) {
+  const std::string file = SourcePath("scenarios/bench/existing_10rpm.yaml");
+  for (double factor : {1.0, 2.0}) {
+    SCOPED_TRACE(factor);
+    const Scenario s = LoadScenarioFile(
+        file, {"coupling.ideal=true", "bench.slip_speed_rad_s=" + Exact(factor * 1.047197551)});
+    const BenchRun r = RunBench(s);
+    const double wanted_Pa = r.setpoint.back();
+    const double p_f = s.coupling.feed_pressure_Pa;
+    ASSERT_GT(wanted_Pa, 10e5);  // 17.2 bar: well above the feed pressure
+    const double expected_Pa = p_f + factor * (wanted_Pa - p_f);
+    EXPECT_NEAR(r.p.back(), expected_Pa, 1e-4 * expected_Pa);
+  }
+}
+
+}  // namespace
+}  // namespace awdsim
