@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/cli_test_util.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,45 +19,12 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  // the pid keeps concurrent test runs (two build folders) apart
-  const fs::path dir =
-      fs::temp_directory_path() / ("awdsim_cli_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// runs awdsim with args (already shell-quoted), capturing stdout and stderr
-Result Awdsim(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const fs::path out = dir / ("awdsim_out_" + tag), err = dir / ("awdsim_err_" + tag);
-  const std::string cmd =
-      std::string(AWDSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::string Src(const std::string& rel) { return std::string(AWDSIM_SOURCE_DIR) + "/" + rel; }
+using Result = awdsim::test::CliResult;
+using awdsim::test::Awdsim;
+using awdsim::test::ReadFile;
+using awdsim::test::Shell;
+using awdsim::test::Src;
+fs::path TempDir(const std::string& name) { return awdsim::test::TempDir("cli_test", name); }
 
 TEST(Cli, HelpTeachesAndExitsZero) {
   const Result r = Awdsim("--help");

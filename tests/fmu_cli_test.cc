@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/cli_test_util.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,19 +21,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using Result = awdsim::test::CliResult;
+using awdsim::test::Awdsim;
+using awdsim::test::ReadFile;
+using awdsim::test::Shell;
+using awdsim::test::Src;
 
 void WriteFile(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
@@ -51,22 +45,6 @@ struct ScratchDir {
   }
   fs::path path;
 };
-
-Result Awdsim(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_fmu_" + std::to_string(counter++);
-  const fs::path out = dir / ("awdsim_out_" + tag), err = dir / ("awdsim_err_" + tag);
-  const std::string cmd =
-      std::string(AWDSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::string Src(const std::string& rel) { return std::string(AWDSIM_SOURCE_DIR) + "/" + rel; }
 
 // scenarios/bench/fmu_pi_10rpm.yaml names the FMU in the README's build folder; this build's
 // FMU may be elsewhere (another build folder), and the loader checks the file's own path before

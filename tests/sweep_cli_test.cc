@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/cli_test_util.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -27,47 +29,17 @@ extern char** environ;
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using Result = awdsim::test::CliResult;
+using awdsim::test::Awdsim;
+using awdsim::test::ReadFile;
+using awdsim::test::Shell;
+using awdsim::test::Src;
+fs::path TempDir(const std::string& name) { return awdsim::test::TempDir("sweep_test", name); }
 
 void WriteFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
 }
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("awdsim_sweep_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result Shell(const std::string& cmd_line) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const fs::path out = dir / ("awdsim_sweep_out_" + tag), err = dir / ("awdsim_sweep_err_" + tag);
-  const std::string cmd = cmd_line + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-Result Awdsim(const std::string& args) { return Shell(std::string(AWDSIM_EXE) + " " + args); }
 
 std::size_t Lines(const fs::path& p) {
   const std::string text = ReadFile(p);
