@@ -10,9 +10,11 @@ torques and pressure for car runs (vehicle_speed_m_s, rear_axle_torque_Nm, press
 Uses Debian's python3-matplotlib (run with /usr/bin/python3, not a pyenv interpreter).
 Exit codes: 0 written, 2 bad input (missing folder or file, a column neither run has).
 """
-import csv
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from awdsim_plot import read_columns  # noqa: E402  (the same timeseries.csv reader)
 
 BENCH_DEFAULT = ["pressure_Pa", "pressure_setpoint_Pa", "stiffness_Pa_s_m3"]
 CAR_DEFAULT = ["vehicle_speed_m_s", "rear_axle_torque_Nm", "pressure_Pa"]
@@ -21,26 +23,6 @@ CAR_DEFAULT = ["vehicle_speed_m_s", "rear_axle_torque_Nm", "pressure_Pa"]
 def fail(message):
     print(f"awdsim compare: error: {message}", file=sys.stderr)
     sys.exit(2)
-
-
-def read_columns(path):
-    try:
-        with open(path, newline="") as f:
-            reader = csv.reader(f)
-            header = next(reader)
-            columns = {name: [] for name in header}
-            for line_no, row in enumerate(reader, start=2):
-                if len(row) != len(header):
-                    fail(f"{path}:{line_no}: expected {len(header)} values, found {len(row)}")
-                for name, value in zip(header, row):
-                    columns[name].append(float(value))
-    except FileNotFoundError:
-        fail(f"{path}: no such file (is this an awdsim run folder?)")
-    except StopIteration:
-        fail(f"{path}: empty file")
-    except ValueError as e:
-        fail(f"{path}: not a number: {e}")
-    return columns
 
 
 def take_option(args, name):
@@ -68,7 +50,7 @@ def main(argv):
     for run_dir in args:
         if not os.path.isdir(run_dir):
             fail(f"{run_dir}: not a folder")
-        runs.append((run_dir, read_columns(os.path.join(run_dir, "timeseries.csv"))))
+        runs.append((run_dir, read_columns(os.path.join(run_dir, "timeseries.csv"), fail)))
     if signals:
         names = [s for s in signals.split(",") if s]
     else:

@@ -18,7 +18,8 @@ def fail(message):
     sys.exit(2)
 
 
-def read_columns(path):
+def read_columns(path, fail=fail):
+    """The columns of an awdsim timeseries.csv by name; bad input ends through fail(message)."""
     try:
         with open(path, newline="") as f:
             reader = csv.reader(f)
