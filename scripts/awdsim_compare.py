@@ -13,6 +13,7 @@ Exit codes: 0 written, 2 bad input (missing folder or file, a column neither run
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from awdsim_plot import read_columns  # noqa: E402  (the same timeseries.csv reader)
 
