@@ -131,7 +131,8 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
         front ? p.front_halfshaft_damping_Nm_s_rad : p.rear_halfshaft_damping_Nm_s_rad;
     const double t_h = k_h * y[kHalfshaftTwist + i] + d_h * twist_rate_rad_s;
     halfshaft_Nm[static_cast<std::size_t>(i)] = t_h;
-    const double re_m = tyre.EffectiveRollingRadius_m(g.fz_N);
+    LoadTerms& load = load_terms_[static_cast<std::size_t>(i)];
+    const double re_m = load.RollingRadius_m(tyre, g.fz_N);
     const double rl_m = g.loaded_radius_m > 0.0 ? g.loaded_radius_m : re_m;
     // the transient lateral slip state is tan α' (tyres/transient_slip.h)
     TyreInput tin;
@@ -148,16 +149,14 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
       f.fx_N = tyre.LongitudinalForce_N(tin);
     }
     if (ydot) {
-      const double sigma_kappa_m =
-          std::max(tyre.LongitudinalRelaxationLength_m(g.fz_N), kMinRelaxationLength_m);
-      const double sigma_alpha_m =
-          std::max(tyre.LateralRelaxationLength_m(g.fz_N), kMinRelaxationLength_m);
       const SlipRates rates =
           TransientSlipRates(y[kSlipRatio + i], y[kSlipAngle + i], g.vx_m_s, g.vy_m_s, w_w, re_m,
-                             sigma_kappa_m, sigma_alpha_m, p.slip_low_speed_m_s);
+                             load.RelaxationKappa_m(tyre, g.fz_N),
+                             load.RelaxationAlpha_m(tyre, g.fz_N), p.slip_low_speed_m_s);
       const double j_w = front ? p.front_wheel_inertia_kg_m2 : p.rear_wheel_inertia_kg_m2;
-      const double brake_Nm = in.brake_torque_Nm[static_cast<std::size_t>(i)] *
-                              std::tanh(w_w / p.brake_smoothing_speed_rad_s);
+      const double brake_max_Nm = in.brake_torque_Nm[static_cast<std::size_t>(i)];
+      const double brake_Nm =
+          brake_max_Nm == 0.0 ? 0.0 : brake_max_Nm * std::tanh(w_w / p.brake_smoothing_speed_rad_s);
       ydot[kHalfshaftTwist + i] = twist_rate_rad_s;
       ydot[kWheelSpeed + i] = (t_h - f.fx_N * rl_m - brake_Nm) / j_w;
       ydot[kSlipRatio + i] = rates.dkappa_dt;
@@ -248,6 +247,32 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
     out->side_gear_speed_rad_s = side_rad_s;
     out->halfshaft_torque_Nm = halfshaft_Nm;
   }
+}
+
+// exact comparisons: each term is a pure function of the load, so a hit returns the very value a
+// recomputation would (a NaN load never hits)
+double DrivelineModel::LoadTerms::RollingRadius_m(const TyreModel& tyre, double fz) {
+  if (fz != radius_fz_N) {
+    radius_fz_N = fz;
+    rolling_radius_m = tyre.EffectiveRollingRadius_m(fz);
+  }
+  return rolling_radius_m;
+}
+
+double DrivelineModel::LoadTerms::RelaxationKappa_m(const TyreModel& tyre, double fz) {
+  if (fz != relaxation_fz_N) Relax(tyre, fz);
+  return relaxation_kappa_m;
+}
+
+double DrivelineModel::LoadTerms::RelaxationAlpha_m(const TyreModel& tyre, double fz) {
+  if (fz != relaxation_fz_N) Relax(tyre, fz);
+  return relaxation_alpha_m;
+}
+
+void DrivelineModel::LoadTerms::Relax(const TyreModel& tyre, double fz) {
+  relaxation_fz_N = fz;
+  relaxation_kappa_m = std::max(tyre.LongitudinalRelaxationLength_m(fz), kMinRelaxationLength_m);
+  relaxation_alpha_m = std::max(tyre.LateralRelaxationLength_m(fz), kMinRelaxationLength_m);
 }
 
 void DrivelineModel::Rhs(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,

@@ -42,6 +42,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <limits>
 
 #include "coupling/clutch_pack.h"
 #include "coupling/coupling_params.h"
@@ -213,6 +214,22 @@ class DrivelineModel final : public OdeSystem {
                DrivelineOutputs* out) const;
   double EngineTorqueFromFraction_Nm(double engine_speed_rad_s, double torque_fraction) const;
   double TypicalMagnitude(int index) const;
+  // a wheel's load-dependent tyre quantities (R_e, the floored relaxation lengths), cached for
+  // the last load seen: CVODE's Newton iterations and the Jacobian's columns evaluate at one
+  // time, so at one load, many times
+  struct LoadTerms {
+    double RollingRadius_m(const TyreModel& tyre, double fz_N);
+    double RelaxationKappa_m(const TyreModel& tyre, double fz_N);
+    double RelaxationAlpha_m(const TyreModel& tyre, double fz_N);
+
+   private:
+    void Relax(const TyreModel& tyre, double fz_N);
+    double radius_fz_N{std::numeric_limits<double>::quiet_NaN()};
+    double rolling_radius_m{0.0};
+    double relaxation_fz_N{std::numeric_limits<double>::quiet_NaN()};
+    double relaxation_kappa_m{0.0};
+    double relaxation_alpha_m{0.0};
+  };
 
   DrivelineParams params_;
   CouplingParams coupling_params_;
@@ -230,6 +247,9 @@ class DrivelineModel final : public OdeSystem {
   double front_spider_inertia_kg_m2_, rear_spider_inertia_kg_m2_;
   DrivelineInputs inputs_;
   double torque_fraction_{0.0};  // throttle map(inputs_.throttle)
+  // a cache, not state: Evaluate() stays logically const, but one model must not be used
+  // from two threads at once (each simulation owns its model)
+  mutable std::array<LoadTerms, 4> load_terms_{};
   // Jacobian scratch, allocated once
   Eigen::VectorXd jac_y_, jac_f0_, jac_f1_;
 };

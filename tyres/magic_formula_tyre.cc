@@ -17,6 +17,9 @@ constexpr double kEpsilonStiffness_N = 1e-6;
 
 double Sign(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
+// cos(atan(x)) = 1/sqrt(1 + x²): one square root instead of two transcendental calls
+double CosAtan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
+
 // the Magic Formula sine/cosine kernel argument: C·atan(B·x − E·(B·x − atan(B·x)))
 double Kernel(double b, double c, double e, double x) {
   const double bx = b * x;
@@ -59,14 +62,19 @@ MagicFormulaTyre::Eval MagicFormulaTyre::Prepare(const TyreInput& in) const {
   e.gamma_star = mf52_ ? in.gamma_rad : std::sin(in.gamma_rad);
   const double alpha_w = -in.alpha_rad;
   e.alpha_star = std::tan(alpha_w);
-  e.cos_alpha = std::cos(alpha_w);
+  // cos α_W = 1/sqrt(1 + tan² α_W) for |α_W| < π/2, one square root instead of a cosine
+  e.cos_alpha = 1.0 / std::sqrt(1.0 + e.alpha_star * e.alpha_star);
   e.kappa = in.kappa;
   e.sgn_vx = Sign(in.vx_m_s);
   const double speed_ratio = std::min(std::abs(in.vx_m_s) / p_.vxlow_m_s, 1.0);
-  e.low_speed = 0.5 * (1.0 - std::cos(std::numbers::pi * speed_ratio));
-  // friction: road, speed decay (book 4.E7), degressive factor for the shifts (4.E8)
+  // at and above VXLOW the fade is exactly 1 (½·(1 − cos π)); the cosine only below it
+  e.low_speed = speed_ratio < 1.0 ? 0.5 * (1.0 - std::cos(std::numbers::pi * speed_ratio)) : 1.0;
+  // friction: road, speed decay (book 4.E7), degressive factor for the shifts (4.E8); without
+  // LMUV (the usual case) the decay is exactly 1 and the slip speed is not needed
   const double slip_speed_m_s =
-      std::abs(in.vx_m_s) * std::sqrt(in.kappa * in.kappa + e.alpha_star * e.alpha_star);
+      p_.lmuv == 0.0
+          ? 0.0
+          : std::abs(in.vx_m_s) * std::sqrt(in.kappa * in.kappa + e.alpha_star * e.alpha_star);
   const double decay = 1.0 + p_.lmuv * slip_speed_m_s / p_.longvl_m_s;
   e.lmux_star = p_.lmux * in.mu_road / decay;
   e.lmuy_star = p_.lmuy * in.mu_road / decay;
@@ -147,11 +155,12 @@ double MagicFormulaTyre::PureLongitudinal(const Eval& e, double kxk) const {
 }
 
 double MagicFormulaTyre::AlphaWeight(const Eval& e) const {
-  // G_xα, book 4.E50–4.E57
+  // G_xα, book 4.E50–4.E57. At α* = 0 numerator and denominator are the same expression, so
+  // the weight is exactly 1 (the straight-line case, which need not pay four arc tangents).
+  if (e.alpha_star == 0.0) return 1.0;
   const double dfz = e.dfz;
   const double gs = e.gamma_star;
-  const double bxa =
-      (p_.rbx1 + p_.rbx3 * gs * gs) * std::cos(std::atan(p_.rbx2 * e.kappa)) * p_.lxal;
+  const double bxa = (p_.rbx1 + p_.rbx3 * gs * gs) * CosAtan(p_.rbx2 * e.kappa) * p_.lxal;
   const double cxa = p_.rcx1;
   const double exa = std::min(p_.rex1 + p_.rex2 * dfz, 1.0);
   const double shxa = p_.rhx1;
@@ -207,7 +216,7 @@ TyreForces MagicFormulaTyre::Evaluate(const TyreInput& in, bool combined) const 
                                             std::atan(bt * ct * alpha_t)),
                              1.0);
   const double br = p_.qbz9 * p_.lky / e.lmuy_star + p_.qbz10 * lat.by * lat.cy;
-  const double cr = 1.0;
+  // C_r = 1 (book 4.E48), so cos(C_r·atan(B_r·α_r)) = CosAtan(B_r·α_r)
   const double dr =
       fz * r0 *
       ((p_.qdz6 + p_.qdz7 * dfz) * p_.lres + ((p_.qdz8 + p_.qdz9 * dfz) * (1.0 + p_.ppz2 * dpi_) +
@@ -217,7 +226,7 @@ TyreForces MagicFormulaTyre::Evaluate(const TyreInput& in, bool combined) const 
 
   if (!combined) {
     const double t0 = dt * std::cos(Kernel(bt, ct, et, alpha_t)) * e.cos_alpha;
-    const double mzr0 = dr * std::cos(cr * std::atan(br * alpha_r));
+    const double mzr0 = dr * CosAtan(br * alpha_r);
     // F'_y0: MF 6.1 takes F_y0 at γ = 0, MF 5.2 F_y0 itself
     const double fy0_prime = mf52_ ? lat.fy0 : lat0.fy0;
     return TyreForces{fx0, lat.fy0, -t0 * fy0_prime + mzr0};
@@ -227,15 +236,17 @@ TyreForces MagicFormulaTyre::Evaluate(const TyreInput& in, bool combined) const 
   const double fx = AlphaWeight(e) * fx0;
 
   // --- combined F_y = G_yκ·F_y0 + S_Vyκ, book 4.E58–4.E67 ---
-  const double byk = (p_.rby1 + p_.rby4 * gs * gs) *
-                     std::cos(std::atan(p_.rby2 * (e.alpha_star - p_.rby3))) * p_.lyka;
+  const double byk =
+      (p_.rby1 + p_.rby4 * gs * gs) * CosAtan(p_.rby2 * (e.alpha_star - p_.rby3)) * p_.lyka;
   const double cyk = p_.rcy1;
   const double eyk = std::min(p_.rey1 + p_.rey2 * dfz, 1.0);
   const double shyk = p_.rhy1 + p_.rhy2 * dfz;
-  const double gyk =
-      std::cos(Kernel(byk, cyk, eyk, e.kappa + shyk)) / std::cos(Kernel(byk, cyk, eyk, shyk));
-  const double dvyk = lat.muy * fz * (p_.rvy1 + p_.rvy2 * dfz + p_.rvy3 * gs) *
-                      std::cos(std::atan(p_.rvy4 * e.alpha_star));
+  // at κ = 0 exactly 1, as G_xα at α* = 0
+  const double gyk = e.kappa == 0.0 ? 1.0
+                                    : std::cos(Kernel(byk, cyk, eyk, e.kappa + shyk)) /
+                                          std::cos(Kernel(byk, cyk, eyk, shyk));
+  const double dvyk =
+      lat.muy * fz * (p_.rvy1 + p_.rvy2 * dfz + p_.rvy3 * gs) * CosAtan(p_.rvy4 * e.alpha_star);
   const double svyk =
       dvyk * std::sin(p_.rvy5 * std::atan(p_.rvy6 * e.kappa)) * p_.lvyka * e.low_speed;
   const double fy = gyk * lat.fy0 + svyk;
@@ -245,7 +256,7 @@ TyreForces MagicFormulaTyre::Evaluate(const TyreInput& in, bool combined) const 
   const double alpha_t_eq = std::sqrt(alpha_t * alpha_t + kappa_term * kappa_term) * Sign(alpha_t);
   const double alpha_r_eq = std::sqrt(alpha_r * alpha_r + kappa_term * kappa_term) * Sign(alpha_r);
   const double t = dt * std::cos(Kernel(bt, ct, et, alpha_t_eq)) * e.cos_alpha;
-  const double mzr = dr * std::cos(cr * std::atan(br * alpha_r_eq));
+  const double mzr = dr * CosAtan(br * alpha_r_eq);
   const double s =
       r0 * (p_.ssz1 + p_.ssz2 * (fy / fz0_prime_N_) + (p_.ssz3 + p_.ssz4 * dfz) * gs) * p_.ls;
   const double fy_prime = mf52_ ? fy - svyk : gyk * lat0.fy0;
