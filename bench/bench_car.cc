@@ -593,6 +593,8 @@ void CvodeCounters(benchmark::State& state, const awdsim::CvodeStats& c, long ma
   state.counters["cvode_steps_per_macro_step"] = static_cast<double>(c.steps) / n;
   state.counters["rhs_per_macro_step"] = static_cast<double>(c.rhs_evaluations) / n;
   state.counters["jac_per_macro_step"] = static_cast<double>(c.jacobian_evaluations) / n;
+  state.counters["newton_per_macro_step"] = static_cast<double>(c.nonlinear_iterations) / n;
+  state.counters["setups_per_macro_step"] = static_cast<double>(c.linear_solver_setups) / n;
 }
 
 // Arg: solver.stop_at_macro_steps (1: a CVODE stop time at every macro step, 0: the default)

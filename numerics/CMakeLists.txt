@@ -1,1 +1,5 @@
-awdsim_library(awdsim_numerics SOURCES cvode_solver.cc DEPS awdsim_common Eigen3::Eigen SUNDIALS::cvode)
+awdsim_library(awdsim_numerics SOURCES cvode_solver.cc cvode_dense_lu.cc dense_lu.cc DEPS awdsim_common Eigen3::Eigen SUNDIALS::cvode)
+
+if(AWDSIM_BUILD_TESTS)
+  awdsim_test(numerics_test SOURCES test/dense_lu_test.cc DEPS awdsim_numerics)
+endif()

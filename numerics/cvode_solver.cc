@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "numerics/cvode_dense_lu.h"
 
 namespace awdsim {
 namespace {
@@ -29,8 +30,13 @@ CvodeSolver::CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& 
   if (SUNContext_Create(nullptr, &context_) != 0) throw SimulationError("SUNContext_Create failed");
   y_ = N_VNew_Serial(n_, context_);
   atol_ = N_VNew_Serial(n_, context_);
-  matrix_ = SUNDenseMatrix(n_, n_, context_);
-  linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+  if (options.linear_solver == CvodeLinearSolver::kSundialsDense) {
+    matrix_ = SUNDenseMatrix(n_, n_, context_);
+    linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
+  } else {
+    matrix_ = NewContiguousDenseMatrix(n_, context_);
+    linear_solver_ = NewDenseLuSolver(n_, context_);
+  }
   cvode_ = CVodeCreate(CV_BDF, context_);
   if (!y_ || !atol_ || !matrix_ || !linear_solver_ || !cvode_) {
     Free();
@@ -95,18 +101,22 @@ Eigen::Map<const Eigen::VectorXd> CvodeSolver::state() const {
 }
 
 CvodeStats CvodeSolver::Stats() const {
-  long steps = 0, rhs = 0, jac = 0, err = 0, conv = 0;
+  long steps = 0, rhs = 0, jac = 0, err = 0, conv = 0, iters = 0, setups = 0;
   CVodeGetNumSteps(cvode_, &steps);
   CVodeGetNumRhsEvals(cvode_, &rhs);
   CVodeGetNumJacEvals(cvode_, &jac);
   CVodeGetNumErrTestFails(cvode_, &err);
   CVodeGetNumNonlinSolvConvFails(cvode_, &conv);
+  CVodeGetNumNonlinSolvIters(cvode_, &iters);
+  CVodeGetNumLinSolvSetups(cvode_, &setups);
   CvodeStats s;
   s.steps = banked_.steps + steps;
   s.rhs_evaluations = banked_.rhs_evaluations + rhs;
   s.jacobian_evaluations = banked_.jacobian_evaluations + jac;
   s.error_test_failures = banked_.error_test_failures + err;
   s.nonlinear_convergence_failures = banked_.nonlinear_convergence_failures + conv;
+  s.nonlinear_iterations = banked_.nonlinear_iterations + iters;
+  s.linear_solver_setups = banked_.linear_solver_setups + setups;
   s.reinits = reinits_;
   return s;
 }
@@ -122,7 +132,8 @@ int CvodeSolver::RhsCallback(double t, N_Vector y, N_Vector ydot, void* user) {
 int CvodeSolver::JacobianCallback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user,
                                   N_Vector, N_Vector, N_Vector) {
   auto* self = static_cast<CvodeSolver*>(user);
-  Eigen::Map<Eigen::MatrixXd> j(SM_DATA_D(jac), self->n_, self->n_);
+  double* data = SUNMatGetID(jac) == SUNMATRIX_DENSE ? SM_DATA_D(jac) : ContiguousDenseData(jac);
+  Eigen::Map<Eigen::MatrixXd> j(data, self->n_, self->n_);
   j.setZero();
   self->system_->Jacobian(t, AsEigen(y), j);
   return 0;

@@ -40,6 +40,13 @@ class OdeSystem {
                         Eigen::Ref<Eigen::MatrixXd> jac) = 0;
 };
 
+/// The linear solver of CVODE's Newton iteration. Both are dense LU with partial pivoting and
+/// give the same solution to rounding.
+enum class CvodeLinearSolver {
+  kDenseLu,        ///< numerics/cvode_dense_lu.h: contiguous storage, skips zero multipliers
+  kSundialsDense,  ///< SUNDIALS' SUNDenseMatrix + SUNLinSol_Dense (the reference)
+};
+
 struct CvodeOptions {
   double relative_tolerance{1e-8};     ///< rtol
   Eigen::VectorXd absolute_tolerance;  ///< atol per state component, > 0
@@ -53,6 +60,7 @@ struct CvodeOptions {
   /// new inputs apply from exactly that time without a restart
   bool stop_at_outputs{false};
   int max_order{5};  ///< BDF order limit, [1, 5] (2: A-stable)
+  CvodeLinearSolver linear_solver{CvodeLinearSolver::kDenseLu};
 };
 
 /// Work counters of one integration, for the run summary and health checks.
@@ -62,6 +70,8 @@ struct CvodeStats {
   long jacobian_evaluations{0};
   long error_test_failures{0};
   long nonlinear_convergence_failures{0};
+  long nonlinear_iterations{0};  ///< Newton iterations (one linear solve each)
+  long linear_solver_setups{0};  ///< M = I − γ·J formed and LU-factorised
   long reinits{0};
 };
 

@@ -92,6 +92,9 @@ struct SolverParams {
   /// next macro step replaces (an O(h^2) change of the input). The bench's inputs are constant
   /// between restarts, so there both give the same solution.
   bool stop_at_macro_steps{false};
+  /// the Newton iteration's linear solver: "dense_lu" (numerics/cvode_dense_lu.h) or
+  /// "sundials_dense" (SUNDIALS' own dense solver, the reference; same results to rounding)
+  std::string linear_solver{"dense_lu"};
 };
 
 /// What the run writes.

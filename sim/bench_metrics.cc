@@ -68,6 +68,8 @@ void WriteSolverJson(JsonWriter& w, const RunHealth& h) {
   w.KeyInteger("jacobian_evaluations", h.cvode.jacobian_evaluations);
   w.KeyInteger("error_test_failures", h.cvode.error_test_failures);
   w.KeyInteger("convergence_failures", h.cvode.nonlinear_convergence_failures);
+  w.KeyInteger("newton_iterations", h.cvode.nonlinear_iterations);
+  w.KeyInteger("linear_solver_setups", h.cvode.linear_solver_setups);
   w.KeyInteger("reinits", h.cvode.reinits);
   w.EndObject();
 }

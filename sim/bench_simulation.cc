@@ -111,6 +111,9 @@ BenchSimulation::BenchSimulation(const Scenario& scenario)
   options.absolute_tolerance[kSlipAngle] = 1e-6;
   options.max_steps = scenario.solver.max_steps_per_macro_step;
   options.initial_step_s = scenario.solver.initial_step_s;
+  options.linear_solver = scenario.solver.linear_solver == "sundials_dense"
+                              ? CvodeLinearSolver::kSundialsDense
+                              : CvodeLinearSolver::kDenseLu;
   options.max_order = scenario.solver.max_order;
   options.stop_at_outputs = scenario.solver.stop_at_macro_steps;
   solver_ = std::make_unique<CvodeSolver>(plant_.get(), 0.0, y0, options);

@@ -151,6 +151,9 @@ CarSimulation::CarSimulation(const Scenario& scenario)
   options.absolute_tolerance = driveline_.DefaultAbsoluteTolerance();
   options.max_steps = scenario.solver.max_steps_per_macro_step;
   options.initial_step_s = scenario.solver.initial_step_s;
+  options.linear_solver = scenario.solver.linear_solver == "sundials_dense"
+                              ? CvodeLinearSolver::kSundialsDense
+                              : CvodeLinearSolver::kDenseLu;
   options.stop_at_outputs = scenario.solver.stop_at_macro_steps;
   options.max_order = scenario.solver.max_order;
   solver_ = std::make_unique<CvodeSolver>(&driveline_, 0.0, steady.state, options);

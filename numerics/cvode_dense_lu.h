@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// A dense SUNMatrix over one contiguous column-major block, and a SUNLinearSolver that
+/// factorises it with numerics/dense_lu.h, for CvodeSolver (CvodeLinearSolver::kDenseLu).
+///
+/// Why: CVODE's dense path forms M = I − γ·J at every linear-solver setup (a copy of the saved
+/// Jacobian, then scale-add-identity) and factorises it; SUNDIALS' own dense matrix does the
+/// copy and the scale-add element by element through column pointers, and its LU updates every
+/// trailing column. On the 27-state driveline this module's matrix operations are contiguous
+/// loops and its LU skips exact-zero multipliers (bench/README.md: measured side by side).
+/// The results agree with SUNDIALS' dense solver to rounding (same pivot order).
+///
+/// Both objects follow SUNDIALS' generic interfaces (sundials_matrix.h, sundials_linearsolver.h):
+/// ids SUNMATRIX_CUSTOM and SUNLINEARSOLVER_CUSTOM, type SUNLINEARSOLVER_DIRECT. Setup returns
+/// SUNLS_LUFACT_FAIL (recoverable: CVODE retries with a smaller step) for a singular or
+/// non-finite matrix. Nothing allocates after construction.
+
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+namespace awdsim {
+
+/// A new n×n matrix, zeroed; nullptr if out of memory. Destroy with SUNMatDestroy.
+SUNMatrix NewContiguousDenseMatrix(int n, SUNContext context);
+
+/// The column-major data of a matrix from NewContiguousDenseMatrix (n·n doubles).
+double* ContiguousDenseData(SUNMatrix matrix);
+
+/// A new LU solver for n×n matrices from NewContiguousDenseMatrix; nullptr if out of memory.
+/// Free with SUNLinSolFree.
+SUNLinearSolver NewDenseLuSolver(int n, SUNContext context);
+
+}  // namespace awdsim
