@@ -318,10 +318,10 @@ using Clock = std::chrono::steady_clock;
 // stage times of one run [s], summed over the macro steps
 struct StageTimes {
   double ground_s{0.0};    // steering, Wheels → ground, first-order hold, driver, SetInputs
-  double evaluate_s{0.0};  // the two Evaluate calls (4 full tyres each)
+  double evaluate_s{0.0};  // Evaluate without tyres at t, with the 4 full tyres at the midpoint
   double ecu_s{0.0};       // A/D, controller, valve, second SetInputs, Reinit decision
-  double advance_s{0.0};   // Reinit (if any) + AdvanceTo: the driveline integration
-  double chassis_s{0.0};   // averaging + Chassis::Step
+  double advance_s{0.0};   // Reinit (if any) + the two AdvanceTo: the driveline integration
+  double chassis_s{0.0};   // Chassis::Step
 };
 
 // CarSimulation::Run without the log, with counting tyres; straight-line procedures only (no
@@ -413,7 +413,7 @@ class CarLoop {
       inputs_.brake_torque_Nm = {front_brake_Nm, front_brake_Nm, rear_brake_Nm, rear_brake_Nm};
       driveline_.SetInputs(inputs_);
       if (times) lap(times->ground_s);
-      const awdsim::DrivelineOutputs out0 = driveline_.Evaluate(solver_->state());
+      const awdsim::DrivelineOutputs out0 = driveline_.EvaluateWithoutTyres(solver_->state());
       if (times) lap(times->evaluate_s);
 
       if (k % adc_every_ == 0) sensor_.Sample(out0.pressure_Pa);
@@ -449,17 +449,15 @@ class CarLoop {
       if (k == steps_total_) break;
       if (replay) replay->push_back({inputs_, reinit});
 
-      solver_->AdvanceTo(static_cast<double>(k + 1) * h);
+      const double t_mid = (static_cast<double>(k) + 0.5) * h;
+      const double t_end = static_cast<double>(k + 1) * h;
+      solver_->AdvanceTo(t_mid, t_end);
       if (times) lap(times->advance_s);
-      const awdsim::DrivelineOutputs out1 = driveline_.Evaluate(solver_->state(), t + h);
+      const awdsim::DrivelineOutputs mid = driveline_.Evaluate(solver_->state(), t_mid);
       if (times) lap(times->evaluate_s);
-      std::array<awdsim::TyreForces, 4> average;
-      for (std::size_t i = 0; i < 4; ++i) {
-        average[i].fx_N = 0.5 * (out0.tyre[i].fx_N + out1.tyre[i].fx_N);
-        average[i].fy_N = 0.5 * (out0.tyre[i].fy_N + out1.tyre[i].fy_N);
-        average[i].mz_Nm = 0.5 * (out0.tyre[i].mz_Nm + out1.tyre[i].mz_Nm);
-      }
-      chassis_.Step(average);
+      solver_->AdvanceTo(t_end);
+      if (times) lap(times->advance_s);
+      chassis_.Step(mid.tyre);
       if (times) lap(times->chassis_s);
     }
   }
@@ -675,8 +673,9 @@ void BM_CarLoop(benchmark::State& state, bool timed) {
   }
 }
 
-// the driveline alone on the recorded inputs of the launch: SetInputs, Evaluate, Reinit where
-// the run restarted, AdvanceTo, Evaluate — the same CVODE work without chassis, ECU or ground
+// the driveline alone on the recorded inputs of the launch: SetInputs, EvaluateWithoutTyres, Reinit
+// where the run restarted, AdvanceTo the midpoint, Evaluate, AdvanceTo — the same CVODE work
+// without chassis, ECU or ground
 void BM_CarLoopDrivelineReplay(benchmark::State& state) {
   const awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
   std::vector<ReplayStep> replay;
@@ -697,11 +696,13 @@ void BM_CarLoopDrivelineReplay(benchmark::State& state) {
     for (std::size_t k = 0; k < replay.size(); ++k) {
       const double t = static_cast<double>(k) * h;
       model.SetInputs(replay[k].inputs);
-      const awdsim::DrivelineOutputs out0 = model.Evaluate(solver.state());
+      const awdsim::DrivelineOutputs out0 = model.EvaluateWithoutTyres(solver.state());
       if (replay[k].reinit) solver.Reinit(t);
+      const double t_mid = (static_cast<double>(k) + 0.5) * h;
+      solver.AdvanceTo(t_mid, t + h);
+      const awdsim::DrivelineOutputs mid = model.Evaluate(solver.state(), t_mid);
       solver.AdvanceTo(static_cast<double>(k + 1) * h);
-      const awdsim::DrivelineOutputs out1 = model.Evaluate(solver.state(), t + h);
-      check += out0.tyre[0].fx_N + out1.tyre[0].fx_N;
+      check += out0.engine_torque_Nm + mid.tyre[0].fx_N;
     }
     benchmark::DoNotOptimize(check);
     stats = solver.Stats();

@@ -100,7 +100,7 @@ double DrivelineModel::EngineTorque_Nm(double engine_speed_rad_s, double throttl
 }
 
 void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double torque_fraction,
-                             double* ydot, DrivelineOutputs* out) const {
+                             double* ydot, DrivelineOutputs* out, bool tyre_outputs) const {
   const DrivelineParams& p = params_;
   // engine and engine clutch: spring-damper whose twist slips away past the capacity
   const double w_e = y[kEngineSpeed];
@@ -143,9 +143,9 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
     tin.mu_road = g.mu_road;
     // the wheel spin needs F_x only; the chassis and the log take all three forces
     TyreForces f;
-    if (out) {
+    if (out && tyre_outputs) {
       f = tyre.Forces(tin);
-    } else {
+    } else if (ydot) {
       f.fx_N = tyre.LongitudinalForce_N(tin);
     }
     if (ydot) {
@@ -309,6 +309,13 @@ void DrivelineModel::Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd
 DrivelineOutputs DrivelineModel::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const {
   DrivelineOutputs out;
   Compute(y.data(), inputs_, torque_fraction_, nullptr, &out);
+  return out;
+}
+
+DrivelineOutputs DrivelineModel::EvaluateWithoutTyres(
+    const Eigen::Ref<const Eigen::VectorXd>& y) const {
+  DrivelineOutputs out;
+  Compute(y.data(), inputs_, torque_fraction_, nullptr, &out, false);
   return out;
 }
 

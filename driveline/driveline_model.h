@@ -186,6 +186,11 @@ class DrivelineModel final : public OdeSystem {
   /// Outputs at state y and time t_s (the ground data extrapolated to t_s).
   DrivelineOutputs Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y, double t_s) const;
   DrivelineOutputs Evaluate(const Eigen::Ref<const Eigen::VectorXd>& y) const;
+  /// Evaluate() without the tyres: DrivelineOutputs::tyre stays zero, everything else is as
+  /// Evaluate() gives it (none of it depends on the tyre forces). For the master's reads of the
+  /// state at a step boundary (ECU, log), where no tyre force is needed; saves four full
+  /// Magic Formula evaluations.
+  DrivelineOutputs EvaluateWithoutTyres(const Eigen::Ref<const Eigen::VectorXd>& y) const;
 
   /// Rolling at vehicle_speed_m_s straight ahead (every wheel V_x = v, V_y = 0, loads and
   /// friction from the held inputs) with total tyre drive force drive_force_N: the
@@ -211,7 +216,7 @@ class DrivelineModel final : public OdeSystem {
   // the whole model: ydot (may be null) and outputs (may be null) at y, inputs, torque
   // fraction f = throttle map(u)
   void Compute(const double* y, const DrivelineInputs& in, double torque_fraction, double* ydot,
-               DrivelineOutputs* out) const;
+               DrivelineOutputs* out, bool tyre_outputs = true) const;
   double EngineTorqueFromFraction_Nm(double engine_speed_rad_s, double torque_fraction) const;
   double TypicalMagnitude(int index) const;
   // a wheel's load-dependent tyre quantities (R_e, the floored relaxation lengths), cached for

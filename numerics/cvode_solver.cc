@@ -89,8 +89,11 @@ void CvodeSolver::Reinit(double t_s) {
   ++reinits_;
 }
 
-void CvodeSolver::AdvanceTo(double t_out_s) {
-  if (stop_at_outputs_) Check(CVodeSetStopTime(cvode_, t_out_s), "CVodeSetStopTime");
+void CvodeSolver::AdvanceTo(double t_out_s) { AdvanceTo(t_out_s, t_out_s); }
+
+void CvodeSolver::AdvanceTo(double t_out_s, double t_stop_s) {
+  assert(t_out_s <= t_stop_s);
+  if (stop_at_outputs_) Check(CVodeSetStopTime(cvode_, t_stop_s), "CVodeSetStopTime");
   double t_reached = t_s_;
   Check(CVode(cvode_, t_out_s, y_, &t_reached, CV_NORMAL), "CVode");
   t_s_ = t_out_s;

@@ -91,6 +91,10 @@ class CvodeSolver {
   /// The state at t_out_s >= time_s() (CVODE may have stepped beyond it internally).
   /// Throws SimulationError on failure.
   void AdvanceTo(double t_out_s);
+  /// The state at t_out_s <= t_stop_s, for a read inside a macro step that ends at t_stop_s:
+  /// with stop_at_outputs the stop time is t_stop_s, not t_out_s, so CVODE takes the same
+  /// internal steps as a single AdvanceTo(t_stop_s) would.
+  void AdvanceTo(double t_out_s, double t_stop_s);
 
   /// Current state (valid until the next call), and its time.
   Eigen::Map<const Eigen::VectorXd> state() const;

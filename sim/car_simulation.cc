@@ -316,7 +316,8 @@ void CarSimulation::Run() {
     const double rear_brake_Nm = scenario_.driver.rear_brake_ratio * front_brake_Nm;
     inputs_.brake_torque_Nm = {front_brake_Nm, front_brake_Nm, rear_brake_Nm, rear_brake_Nm};
     driveline_.SetInputs(inputs_);
-    const DrivelineOutputs out0 = driveline_.Evaluate(solver_->state());
+    // the state's outputs at t for the ECU and the log (neither reads a tyre force)
+    const DrivelineOutputs out0 = driveline_.EvaluateWithoutTyres(solver_->state());
 
     // 1.–2. the ECU: the bus signals (CAN frames or the truth), the A/D, the controller, the
     // stepper
@@ -337,19 +338,19 @@ void CarSimulation::Run() {
     Log(k, out0);
     if (k == steps_total_) break;
 
-    // 4. driveline + coupling to t + h
-    solver_->AdvanceTo(static_cast<double>(k + 1) * h);
+    // 4. driveline + coupling to t + h, read at the step's midpoint on the way: the chassis
+    // gets the tyre forces there, the midpoint rule for the step's mean force (second order,
+    // as the trapezoid of the forces at both ends, at half the tyre evaluations)
+    const double t_mid = (static_cast<double>(k) + 0.5) * h;
+    const double t_end = static_cast<double>(k + 1) * h;
+    solver_->AdvanceTo(t_mid, t_end);
+    const DrivelineOutputs mid = driveline_.Evaluate(solver_->state(), t_mid);
+    solver_->AdvanceTo(t_end);
     if (!solver_->state().allFinite())
       throw SimulationError("driveline state became non-finite at t = " + std::to_string(t + h) +
                             " s");
-    const DrivelineOutputs out1 = driveline_.Evaluate(solver_->state(), t + h);
-    // 5. step-averaged tyre forces to the chassis, which steps to t + h
-    std::array<TyreForces, 4> average;
-    for (std::size_t i = 0; i < 4; ++i) {
-      average[i].fx_N = 0.5 * (out0.tyre[i].fx_N + out1.tyre[i].fx_N);
-      average[i].fy_N = 0.5 * (out0.tyre[i].fy_N + out1.tyre[i].fy_N);
-      average[i].mz_Nm = 0.5 * (out0.tyre[i].mz_Nm + out1.tyre[i].mz_Nm);
-    }
+    // 5. the chassis steps to t + h under the mean tyre forces
+    const std::array<TyreForces, 4>& average = mid.tyre;
     chassis_.Step(average);
     ++health_.macro_steps;
   }

@@ -16,8 +16,10 @@
 ///   4. the driveline + coupling integrate to t + h with those held (CVODE; a restart only where
 ///      a discrete input jumps: throttle, brake, valve stiffness; its internal steps may run past
 ///      t + h on the extrapolated ground data unless solver.stop_at_macro_steps)
-///   5. the tyre forces averaged over the step (trapezoid of its two ends) go to the chassis;
-///      ODE steps the chassis to t + h
+///   5. the step's mean tyre forces go to the chassis, by the midpoint rule: the forces at
+///      t + h/2, on CVODE's interpolated state there (second order, as the trapezoid of the
+///      two ends it replaced, at half the Magic Formula evaluations); ODE steps the chassis
+///      to t + h
 ///   6. signals are logged
 /// The chassis data are extrapolated over the step from their last change (first-order hold,
 /// DrivelineInputs::At), an error the convergence test bounds as step_s halves.
