@@ -74,7 +74,93 @@ DrivelineModel::DrivelineModel(const DrivelineParams& p, const CouplingParams& c
   jac_y_ = Eigen::VectorXd::Zero(size_);
   jac_f0_ = Eigen::VectorXd::Zero(size_);
   jac_f1_ = Eigen::VectorXd::Zero(size_);
+  jac_step_ = Eigen::VectorXd::Zero(size_);
+  BuildJacobianPattern();
   SetInputs(DrivelineInputs{});
+}
+
+void DrivelineModel::BuildJacobianPattern() {
+  const int n = size_;
+  pattern_.setConstant(n, n, false);
+  const auto depends = [&](int row, std::initializer_list<int> columns) {
+    for (int c : columns) pattern_(row, c) = true;
+  };
+  // the speed at the rear end of the propshaft: ω_ci, or (locked) the rear carrier's
+  const int prop_rear = has_coupling_input_ ? kCouplingInputSpeed : kRearCarrierSpeed;
+  // engine and clutch: T_e(ω_e), T_cl(φ_cl, ω_e − i_gf·ω_fc)
+  depends(kEngineSpeed, {kEngineSpeed, kClutchTwist, kFrontCarrierSpeed});
+  depends(kClutchTwist, {kEngineSpeed, kClutchTwist, kFrontCarrierSpeed});
+  for (int i = 0; i < 4; ++i) {
+    const int carrier = i < kRL ? kFrontCarrierSpeed : kRearCarrierSpeed;
+    const int spider = i < kRL ? kFrontSpiderSpeed : kRearSpiderSpeed;
+    // T_h(φ_h, side gear − ω_w); side gear = carrier ± spider
+    const std::initializer_list<int> halfshaft = {kHalfshaftTwist + i, carrier, spider,
+                                                  kWheelSpeed + i};
+    depends(kHalfshaftTwist + i, {carrier, spider, kWheelSpeed + i});
+    depends(kWheelSpeed + i, halfshaft);  // − F_x(κ', α')·R_l − brake(ω_w)
+    depends(kWheelSpeed + i, {kSlipRatio + i, kSlipAngle + i});
+    // transient slip: κ', α', ω_w (the ground data are inputs)
+    depends(kSlipRatio + i, {kSlipRatio + i, kSlipAngle + i, kWheelSpeed + i});
+    depends(kSlipAngle + i, {kSlipRatio + i, kSlipAngle + i, kWheelSpeed + i});
+    // the node balances take the half-shaft torques
+    depends(carrier, halfshaft);
+    depends(spider, halfshaft);
+  }
+  // front node: i_gf·T_cl − T_hFL − T_hFR − i_a·T_p, T_p(φ_p, i_a·ω_fc − ω_rear end)
+  depends(kFrontCarrierSpeed,
+          {kEngineSpeed, kClutchTwist, kFrontCarrierSpeed, kPropshaftTwist, prop_rear});
+  depends(kPropshaftTwist, {kFrontCarrierSpeed, prop_rear});
+  if (has_coupling_input_) {
+    // the coupling torque: T_c(p, ω_ci − i_r·ω_rc) (haldex), c_v·slip (viscous), 0 (open)
+    std::vector<int> coupling = {kCouplingInputSpeed, kRearCarrierSpeed};
+    if (haldex_) coupling.push_back(kPressure);
+    for (int c : coupling) {
+      pattern_(kCouplingInputSpeed, c) = true;
+      pattern_(kRearCarrierSpeed, c) = true;
+    }
+    depends(kCouplingInputSpeed, {kPropshaftTwist, kFrontCarrierSpeed, kCouplingInputSpeed});
+  } else {
+    // locked: the rear node carries the propshaft torque
+    depends(kRearCarrierSpeed, {kPropshaftTwist, kFrontCarrierSpeed, kRearCarrierSpeed});
+  }
+  if (haldex_) {
+    // pump flow(slip, θ), circuit(p) and (p_max); θ' = slip
+    depends(kPressure, {kPressure, kCouplingInputSpeed, kRearCarrierSpeed, kPumpPhase});
+    depends(kPressureMax, {kPressureMax, kCouplingInputSpeed, kRearCarrierSpeed, kPumpPhase});
+    depends(kPumpPhase, {kCouplingInputSpeed, kRearCarrierSpeed});
+  }
+
+  // greedy colouring in column order: a column joins the first colour none of whose columns
+  // shares a row with it
+  std::vector<int> color_of(static_cast<std::size_t>(n), -1);
+  std::vector<Eigen::Matrix<bool, Eigen::Dynamic, 1>> rows_of_color;
+  for (int j = 0; j < n; ++j) {
+    std::size_t c = 0;
+    for (; c < rows_of_color.size(); ++c) {
+      if (!(rows_of_color[c].array() && pattern_.col(j).array()).any()) break;
+    }
+    if (c == rows_of_color.size())
+      rows_of_color.push_back(pattern_.col(j));
+    else
+      rows_of_color[c] = rows_of_color[c].array() || pattern_.col(j).array();
+    color_of[static_cast<std::size_t>(j)] = static_cast<int>(c);
+  }
+  color_columns_.clear();
+  color_start_.assign(1, 0);
+  for (std::size_t c = 0; c < rows_of_color.size(); ++c) {
+    for (int j = 0; j < n; ++j) {
+      if (color_of[static_cast<std::size_t>(j)] == static_cast<int>(c)) color_columns_.push_back(j);
+    }
+    color_start_.push_back(static_cast<int>(color_columns_.size()));
+  }
+  column_rows_.clear();
+  row_start_.assign(1, 0);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (pattern_(i, j)) column_rows_.push_back(i);
+    }
+    row_start_.push_back(static_cast<int>(column_rows_.size()));
+  }
 }
 
 void DrivelineModel::SetInputs(const DrivelineInputs& inputs) {
@@ -293,6 +379,33 @@ double DrivelineModel::TypicalMagnitude(int index) const {
 
 void DrivelineModel::Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
                               Eigen::Ref<Eigen::MatrixXd> jac) {
+  jac_y_ = y;
+  const DrivelineInputs in = inputs_.At(t_s);
+  Compute(jac_y_.data(), in, torque_fraction_, jac_f0_.data(), nullptr);
+  for (std::size_t c = 0; c + 1 < color_start_.size(); ++c) {
+    const auto begin = static_cast<std::size_t>(color_start_[c]);
+    const auto end = static_cast<std::size_t>(color_start_[c + 1]);
+    for (std::size_t k = begin; k < end; ++k) {
+      const int j = color_columns_[k];
+      jac_y_[j] = y[j] + kSqrtEps * std::max(std::abs(y[j]), TypicalMagnitude(j));
+      jac_step_[j] = jac_y_[j] - y[j];  // the step actually taken in floating point
+    }
+    Compute(jac_y_.data(), in, torque_fraction_, jac_f1_.data(), nullptr);
+    for (std::size_t k = begin; k < end; ++k) {
+      const int j = color_columns_[k];
+      // only the rows of column j: no other column of this colour reaches them
+      for (int r = row_start_[static_cast<std::size_t>(j)];
+           r < row_start_[static_cast<std::size_t>(j) + 1]; ++r) {
+        const int i = column_rows_[static_cast<std::size_t>(r)];
+        jac(i, j) = (jac_f1_[i] - jac_f0_[i]) / jac_step_[j];
+      }
+      jac_y_[j] = y[j];
+    }
+  }
+}
+
+void DrivelineModel::ColumnByColumnJacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                            Eigen::Ref<Eigen::MatrixXd> jac) {
   jac_y_ = y;
   const DrivelineInputs in = inputs_.At(t_s);
   Compute(jac_y_.data(), in, torque_fraction_, jac_f0_.data(), nullptr);

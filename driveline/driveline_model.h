@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <vector>
 
 #include "coupling/clutch_pack.h"
 #include "coupling/coupling_params.h"
@@ -174,9 +175,23 @@ class DrivelineModel final : public OdeSystem {
   int Size() const override { return size_; }
   void Rhs(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
            Eigen::Ref<Eigen::VectorXd> ydot) override;
-  /// Forward differences of Rhs, step sqrt(eps)·max(|y_j|, typical_j) per column.
+  /// Forward differences of Rhs, step sqrt(eps)·max(|y_j|, typical_j) per column, with the
+  /// columns that share no row (JacobianPattern) perturbed together (Curtis, Powell and Reid
+  /// 1974): JacobianColorCount() right-hand sides instead of Size(), the same numbers bit for
+  /// bit as ColumnByColumnJacobian. Entries outside the pattern are left as given (zero).
   void Jacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
                 Eigen::Ref<Eigen::MatrixXd> jac) override;
+  /// The same forward differences one column at a time (Size() + 1 right-hand sides): the
+  /// reference the grouped Jacobian is tested against.
+  void ColumnByColumnJacobian(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y,
+                              Eigen::Ref<Eigen::MatrixXd> jac);
+  /// Structural pattern of ∂f/∂y: (i, j) true where f_i may depend on y_j, from the equations
+  /// above (a superset of the nonzeros at any state and input).
+  const Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>& JacobianPattern() const {
+    return pattern_;
+  }
+  /// Number of column groups (colours) of the grouped Jacobian.
+  int JacobianColorCount() const { return static_cast<int>(color_start_.size()) - 1; }
 
   /// Held inputs for the next interval (throttle clamped to [0, 1]).
   void SetInputs(const DrivelineInputs& inputs);
@@ -256,7 +271,13 @@ class DrivelineModel final : public OdeSystem {
   // from two threads at once (each simulation owns its model)
   mutable std::array<LoadTerms, 4> load_terms_{};
   // Jacobian scratch, allocated once
-  Eigen::VectorXd jac_y_, jac_f0_, jac_f1_;
+  Eigen::VectorXd jac_y_, jac_f0_, jac_f1_, jac_step_;
+  // the pattern, and its columns grouped by colour: the columns of colour c are
+  // color_columns_[color_start_[c] .. color_start_[c + 1]), each column's rows in
+  // column_rows_[row_start_[j] .. row_start_[j + 1])
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> pattern_;
+  std::vector<int> color_columns_, color_start_, column_rows_, row_start_;
+  void BuildJacobianPattern();
 };
 
 }  // namespace awdsim

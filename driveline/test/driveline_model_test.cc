@@ -1,16 +1,20 @@
 #include "driveline/driveline_model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
 #include "driveline/test/test_tyre.h"
 #include "numerics/cvode_solver.h"
+#include "tyres/magic_formula_tyre.h"
+#include "tyres/tir_file.h"
 
 namespace awdsim {
 namespace {
@@ -454,6 +458,59 @@ TEST(DrivelineModel, SteadyStateRefusesMoreThanTheEngineCanGive) {
   DrivelineModel& model = rig.Build();
   model.SetInputs(Straight(10.0));  // 1000 rpm in 4th: ~160 Nm at the engine
   EXPECT_THROW(model.SteadyRollingState(10.0, 3000.0), SimulationError);
+}
+
+// The grouped Jacobian (columns sharing no row perturbed together) against the column-by-column
+// forward differences it replaces: equal bit for bit, at perturbed states of every coupling type
+// with brakes, lateral slip and an engaged coupling, so that every dependency the equations
+// have is excited. A dependency missing from JacobianPattern() would leave an entry at zero
+// (or, with a shared colour, take another column's difference) and fail here.
+// The Magic Formula tyre of the car (combined slip: F_x depends on α', F_y on κ'; R_e and the
+// relaxation lengths on the load), where the test tyre has none of that.
+TEST(DrivelineModel, GroupedJacobianEqualsColumnByColumnBitForBit) {
+  const MagicFormulaTyre tyre(
+      LoadTirFile(std::string(AWDSIM_SOURCE_DIR) + "/tyres/data/TNO_car205_60R15.tir"));
+  for (CouplingType type : {CouplingType::kHaldex, CouplingType::kLocked, CouplingType::kViscous,
+                            CouplingType::kOpen}) {
+    Rig rig;
+    rig.p.coupling_type = type;
+    DrivelineModel model(rig.p, rig.c, tyre, tyre);
+    const int n = model.Size();
+    std::printf("coupling %d: %d states, %d colours, %ld pattern entries\n", static_cast<int>(type),
+                n, model.JacobianColorCount(), static_cast<long>(model.JacobianPattern().count()));
+    EXPECT_LT(model.JacobianColorCount(), n / 2);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 5; ++trial) {
+      DrivelineInputs in = Straight(12.0);
+      in.throttle = 0.2 + 0.15 * trial;
+      in.brake_torque_Nm = {50.0, 10.0 * trial, 20.0, 5.0};
+      for (WheelGround& g : in.ground) g.vy_m_s = 0.3 * u(rng);
+      in.valve_stiffness_Pa_s_m3 = 2.0e12;
+      model.SetInputs(in);
+      Eigen::VectorXd y = model.SteadyRollingState(12.0, 1000.0);
+      for (int i = 0; i < n; ++i) y[i] *= 1.0 + 0.05 * u(rng);
+      for (int i = 0; i < 4; ++i) y[kSlipRatio + i] += 0.05 * u(rng);  // past the peak too
+      if (trial == 4) y[kClutchTwist] *= 50.0;  // the engine clutch slipping past its capacity
+      if (type == CouplingType::kHaldex) {
+        y[kPressure] = 2.0e6;
+        y[kPressureMax] = 4.0e6;
+        y[kPumpPhase] = 0.3 + trial;
+      }
+      if (type != CouplingType::kLocked) y[kCouplingInputSpeed] += 0.5;
+      Eigen::MatrixXd grouped = Eigen::MatrixXd::Zero(n, n);
+      Eigen::MatrixXd reference = Eigen::MatrixXd::Zero(n, n);
+      model.Jacobian(0.0, y, grouped);
+      model.ColumnByColumnJacobian(0.0, y, reference);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          EXPECT_EQ(grouped(i, j), reference(i, j))
+              << "type " << static_cast<int>(type) << " trial " << trial << " d f" << i << " / d y"
+              << j << (model.JacobianPattern()(i, j) ? "" : " (not in the pattern)");
+        }
+      }
+    }
+  }
 }
 
 TEST(DrivelineModel, JacobianMatchesCentralDifferenceOfRhs) {
