@@ -328,10 +328,12 @@ void CarSimulation::Run() {
     // a discrete jump (a throttle or brake breakpoint, a needle step) restarts CVODE; the
     // chassis-held ground data and the path follower's corrections change a little every step
     // and do not: they apply from t on (with solver.stop_at_macro_steps exactly; without it
-    // CVODE may already have stepped past t on their extrapolation, which they now correct)
-    if (k > 0 &&
-        (scheduled_throttle_ != scheduled_before || inputs_.brake_torque_Nm[0] != brake_before ||
-         inputs_.valve_stiffness_Pa_s_m3 != stiffness_before))
+    // CVODE may already have stepped past t on their extrapolation, which they now correct).
+    // Only the haldex coupling's equations read the valve: the other types ignore its steps.
+    const bool valve_jump = inputs_.valve_stiffness_Pa_s_m3 != stiffness_before &&
+                            scenario_.driveline.coupling_type == CouplingType::kHaldex;
+    if (k > 0 && (scheduled_throttle_ != scheduled_before ||
+                  inputs_.brake_torque_Nm[0] != brake_before || valve_jump))
       solver_->Reinit(t);
 
     // 6. log the state at t

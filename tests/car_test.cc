@@ -22,6 +22,7 @@ struct CarRun {
   std::vector<double> t, speed, front_torque, rear_torque, coupling_torque, yaw_rate, pressure;
   std::vector<std::vector<double>> wheel_speed, wheel_load;
   CarMetrics metrics;
+  CvodeStats cvode;
 };
 
 CarRun RunCar(const std::string& file, const std::vector<std::string>& overrides = {}) {
@@ -41,6 +42,7 @@ CarRun RunCar(const std::string& file, const std::vector<std::string>& overrides
     r.wheel_load.push_back(tab.Column(tab.Index(std::string("wheel_load_") + c + "_N")));
   }
   r.metrics = ComputeCarMetrics(sim);
+  r.cvode = sim.health().cvode;
   return r;
 }
 
@@ -197,6 +199,20 @@ TEST(Car, SteppingPastMacroStepsAgreesWithStoppingAtThem) {
   EXPECT_TRUE(close(a.peak_front_slip_ratio, b.peak_front_slip_ratio))
       << a.peak_front_slip_ratio << " vs " << b.peak_front_slip_ratio;
   EXPECT_NEAR(a.rear_torque_build_up_time_s, b.rear_torque_build_up_time_s, 1e-4);
+}
+
+// The valve's needle steps restart CVODE only for the haldex coupling, whose pressure equation
+// reads the valve; the other types ignore it, so a launch restarts only at its throttle step
+// (the ECU runs and moves the needle all the same: the haldex run of the same launch restarts
+// at every needle step).
+TEST(Car, NeedleStepsRestartOnlyTheHaldexCoupling) {
+  const CarRun haldex = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=3"});
+  EXPECT_GT(haldex.cvode.reinits, 20);
+  for (const char* type : {"viscous", "locked", "open"}) {
+    const CarRun r = RunCar("launch_tarmac_2nd_30kmh.yaml",
+                            {"duration_s=3", std::string("driveline.coupling_type=") + type});
+    EXPECT_EQ(r.cvode.reinits, 1) << type;  // the throttle step at launch_time_s
+  }
 }
 
 // Same scenario, same build: bit-identical signals.
