@@ -53,6 +53,7 @@ CsvWriter::CsvWriter(std::vector<std::string> columns) : columns_(std::move(colu
     AppendField(buffer_, columns_[i]);
   }
   buffer_.push_back('\n');
+  row_.resize(columns_.size() * (kMaxNumberChars + 1));
 }
 
 void CsvWriter::Reserve(std::size_t rows) {
@@ -61,21 +62,16 @@ void CsvWriter::Reserve(std::size_t rows) {
 
 void CsvWriter::AddRow(std::span<const double> values) {
   Require(values.size() == columns_.size(), "row has one value per column");
-  const std::size_t old_size = buffer_.size();
-  const std::size_t worst = values.size() * (kMaxNumberChars + 1);
-  if (buffer_.capacity() < old_size + worst) {
-    buffer_.reserve(std::max(old_size + worst, 2 * buffer_.capacity()));  // amortised growth
-  }
-  // grow to the worst case (within capacity: no allocation), write, then cut to what was used
-  buffer_.resize(old_size + worst);
-  char* const begin = buffer_.data() + old_size;
+  // formatted into the row scratch (sized for the worst case once), then appended: one copy
+  // of what was written, where growing the buffer to the worst case would zero-fill it
+  char* const begin = row_.data();
   char* p = begin;
   for (double v : values) {
     p = WriteNumber(p, v);
     *p++ = ',';
   }
   p[-1] = '\n';
-  buffer_.resize(old_size + static_cast<std::size_t>(p - begin));
+  buffer_.append(begin, static_cast<std::size_t>(p - begin));
   ++rows_;
 }
 

@@ -52,6 +52,7 @@ class CsvWriter {
  private:
   std::vector<std::string> columns_;
   std::string buffer_;
+  std::vector<char> row_;  // one row at its worst-case width
   std::size_t rows_{0};
 };
 

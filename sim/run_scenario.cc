@@ -105,7 +105,7 @@ std::string TimeseriesCsv(const SignalTable& signals, int decimation) {
   const std::size_t every = static_cast<std::size_t>(decimation);
   csv.Reserve(signals.rows() / every + 1);
   for (std::size_t r = 0; r < signals.rows(); r += every) csv.AddRow(signals.Row(r));
-  return csv.str();
+  return csv.Take();  // moved out: the text is megabytes
 }
 
 RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {
