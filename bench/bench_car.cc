@@ -33,6 +33,7 @@
 #include "coupling/valve_actuator.h"
 #include "driveline/driveline_model.h"
 #include "numerics/cvode_solver.h"
+#include "numerics/dense_lu.h"
 #include "scenarios/scenario_loader.h"
 #include "sim/car_simulation.h"
 #include "tyres/magic_formula_tyre.h"
@@ -576,6 +577,37 @@ void BM_DenseLuSolve(benchmark::State& state) { BM_DenseLinearSolver(state, fals
 BENCHMARK(BM_DenseLuFactor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseLuSolve)->Unit(benchmark::kNanosecond);
 
+// the same work with numerics/dense_lu.h, the default linear solver (solver.linear_solver:
+// dense_lu): M copied in and factorised, one solve
+void BM_OwnDenseLinearSolver(benchmark::State& state, bool factor) {
+  const awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
+  CarLoop car(scenario);
+  awdsim::DrivelineModel& model = car.driveline();
+  const int n = model.Size();
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
+  model.Jacobian(0.0, car.initial_state(), jac);
+  const Eigen::MatrixXd m_matrix = Eigen::MatrixXd::Identity(n, n) - kStep_s * jac;
+  Eigen::MatrixXd lu = m_matrix;
+  std::vector<int> pivots(static_cast<std::size_t>(n));
+  if (awdsim::DenseLuFactor(lu.data(), n, pivots.data()) != 0) state.SkipWithError("singular");
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
+  for (auto _ : state) {
+    if (factor) {
+      lu = m_matrix;
+      benchmark::DoNotOptimize(awdsim::DenseLuFactor(lu.data(), n, pivots.data()));
+    } else {
+      b.setOnes();
+      awdsim::DenseLuSolve(lu.data(), n, pivots.data(), b.data());
+      benchmark::DoNotOptimize(b.data());
+    }
+    benchmark::ClobberMemory();
+  }
+}
+void BM_OwnLuFactor(benchmark::State& state) { BM_OwnDenseLinearSolver(state, true); }
+void BM_OwnLuSolve(benchmark::State& state) { BM_OwnDenseLinearSolver(state, false); }
+BENCHMARK(BM_OwnLuFactor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OwnLuSolve)->Unit(benchmark::kNanosecond);
+
 // ---------------------------------------------------------------------------------------------
 // 5. the whole launch through CarSimulation, per macro step
 
@@ -596,10 +628,12 @@ void CvodeCounters(benchmark::State& state, const awdsim::CvodeStats& c, long ma
   state.counters["setups_per_macro_step"] = static_cast<double>(c.linear_solver_setups) / n;
 }
 
-// Arg: solver.stop_at_macro_steps (1: a CVODE stop time at every macro step, 0: the default)
+// Args: stop = solver.stop_at_macro_steps (1: a CVODE stop time at every macro step; 0: the
+// default), sundials = solver.linear_solver (1: sundials_dense; 0: dense_lu, the default)
 void BM_CarMacroStep(benchmark::State& state) {
   awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
   scenario.solver.stop_at_macro_steps = state.range(0) != 0;
+  scenario.solver.linear_solver = state.range(1) != 0 ? "sundials_dense" : "dense_lu";
   awdsim::RunHealth health;
   for (auto _ : state) {
     awdsim::CarSimulation sim(scenario);
@@ -610,7 +644,12 @@ void BM_CarMacroStep(benchmark::State& state) {
   PerMacroStep(state, health.macro_steps, scenario.duration_s);
   CvodeCounters(state, health.cvode, health.macro_steps);
 }
-BENCHMARK(BM_CarMacroStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CarMacroStep)
+    ->ArgNames({"stop", "sundials"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond);
 
 // CarSimulation's construction alone (two .tir files read, steady-state search, signal table),
 // which BM_CarMacroStep includes once per run
