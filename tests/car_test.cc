@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -213,6 +214,26 @@ TEST(Car, NeedleStepsRestartOnlyTheHaldexCoupling) {
                             {"duration_s=3", std::string("driveline.coupling_type=") + type});
     EXPECT_EQ(r.cvode.reinits, 1) << type;  // the throttle step at launch_time_s
   }
+}
+
+// The default linear solver (numerics/dense_lu.h) and SUNDIALS' own dense solver pivot alike
+// and do the same arithmetic, so CVODE takes the same steps; the metrics agree to rounding.
+// Measured on x86-64 GCC: equal to every digit. Tolerance: the regression suite's 1e-4 relative,
+// for a compiler that contracts a multiply-add in one of the two and so perturbs CVODE's step
+// choices at rtol level.
+TEST(Car, OwnDenseLuAgreesWithSundialsDense) {
+  const CarRun own = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=3"});
+  const CarRun ref = RunCar("launch_gravel_2nd_30kmh.yaml",
+                            {"duration_s=3", "solver.linear_solver=sundials_dense"});
+  const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-4 * std::abs(b); };
+  EXPECT_TRUE(close(own.metrics.speed_gain_1s_m_s, ref.metrics.speed_gain_1s_m_s));
+  EXPECT_TRUE(close(own.metrics.rear_torque_share, ref.metrics.rear_torque_share));
+  EXPECT_TRUE(close(own.metrics.peak_front_slip_ratio, ref.metrics.peak_front_slip_ratio));
+  EXPECT_NEAR(own.metrics.rear_torque_build_up_time_s, ref.metrics.rear_torque_build_up_time_s,
+              1e-4);
+  std::printf("CVODE steps: own LU %ld, SUNDIALS dense %ld; setups %ld / %ld\n", own.cvode.steps,
+              ref.cvode.steps, own.cvode.linear_solver_setups, ref.cvode.linear_solver_setups);
+  EXPECT_GT(own.cvode.linear_solver_setups, 0);
 }
 
 // Same scenario, same build: bit-identical signals.
