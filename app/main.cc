@@ -23,6 +23,7 @@
 #include "common/input_error.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
+#include "sim/coupling_ecu.h"
 #include "sim/run_scenario.h"
 #include "tyres/magic_formula_tyre.h"
 #include "tyres/tir_file.h"
@@ -138,8 +139,9 @@ int main(int argc, char** argv) {
 
   CLI::App* check = app.add_subcommand(
       "check",
-      "Validate a scenario (with --set overrides) and print it resolved: every key\n"
-      "with the value that a run would use, defaults included.");
+      "Validate a scenario (with --set overrides), load its controller (a plugin or an\n"
+      "FMU checks its parameters and wiring) and print it resolved: every key with the\n"
+      "value that a run would use, defaults included.");
   check->add_option("SCENARIO", scenario_path, "scenario file (.yaml)")->required();
   check->add_option("--set", overrides, "override a scenario key, KEY=VALUE; repeatable")
       ->allow_extra_args(false);
@@ -221,6 +223,9 @@ int main(int argc, char** argv) {
       return RunTyreGrid(tir_path, fz_spec, kappa_spec, alpha_spec, mu_road, tyre_out);
     const awdsim::Scenario scenario = awdsim::LoadScenarioFile(scenario_path, overrides);
     if (check->parsed()) {
+      // the controller as a run makes it: a plugin's or an FMU's refusal of its parameters is
+      // bad input that only loading it can find
+      const awdsim::CouplingEcu ecu(scenario);
       std::fputs(awdsim::DumpResolvedYaml(scenario).c_str(), stdout);
       return kExitOk;
     }

@@ -10,6 +10,7 @@
 #include <array>
 #include <vector>
 
+#include "common/input_error.h"
 #include "controllers/controller_params.h"
 #include "coupling/coupling_params.h"
 #include "driveline/driveline_params.h"
@@ -124,6 +125,22 @@ struct Scenario {
   OutputParams output;
 
   std::string source_file;  ///< where it was loaded from (not a key)
+  /// where each key given was written (file or "--set", line, column, dotted key; a map key's
+  /// entries each under KEY.NAME), for errors found after loading: a plugin or an FMU refusing
+  /// a parameter. Not a key; empty for a scenario built in code.
+  std::vector<InputLocation> key_locations;
+
+  /// The place `key` was given, else the place of what encloses it one level up (the map of a
+  /// KEY.NAME entry, the section of a key), else nullptr.
+  const InputLocation* LocationOf(const std::string& key) const {
+    for (const std::string& k : {key, key.substr(0, key.rfind('.'))}) {
+      for (const InputLocation& where : key_locations) {
+        if (where.key == k) return &where;
+      }
+      if (key.rfind('.') == std::string::npos) break;
+    }
+    return nullptr;
+  }
 };
 
 }  // namespace awdsim

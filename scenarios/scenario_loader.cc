@@ -160,7 +160,8 @@ struct Locator {
 struct Origin {
   InputLocation where;
   std::vector<InputLocation> points;
-  std::string path_given;  // a path key: the text as given, before resolution
+  std::string path_given;              // a path key: the text as given, before resolution
+  std::vector<InputLocation> entries;  // a map key's entries, each keyed KEY.NAME
 };
 
 struct Origins {
@@ -638,7 +639,7 @@ std::string CheckedEntryValue(const YAML::Node& value, const FieldSpec& f,
 
 template <class Map>
 Map CheckedMap(const YAML::Node& node, const FieldSpec& f, const ValueSite& site,
-               const Locator& locator) {
+               const Locator& locator, std::vector<InputLocation>& entries) {
   if (!node.IsMap()) FailExpected(site.Here(f), f, "got " + Describe(node));
   Map map;
   std::vector<std::string> seen;
@@ -650,6 +651,7 @@ Map CheckedMap(const YAML::Node& node, const FieldSpec& f, const ValueSite& site
     seen.push_back(name);
     InputLocation where = site.At(value, f);
     where.key = std::string(f.key) + "." + Printable(name);
+    entries.push_back(where);
     if constexpr (std::is_same_v<Map, NumberMap>) {
       const double v = CheckedElement(value, where, std::string(f.key) + "." + Printable(name),
                                       f.min, f.max, f.nonzero);
@@ -811,7 +813,7 @@ void SetField(const FieldSpec& f, const YAML::Node& value, const YAML::Mark& key
         } else if constexpr (std::is_same_v<T, std::vector<double>>) {
           access.mut(s) = CheckedList(value, f, site);
         } else if constexpr (std::is_same_v<T, NumberMap> || std::is_same_v<T, NameMap>) {
-          access.mut(s) = CheckedMap<T>(value, f, site, locator);
+          access.mut(s) = CheckedMap<T>(value, f, site, locator, origin.entries);
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
           access.mut(s) = CheckedNameList(value, f, site);
         } else {
@@ -1042,7 +1044,10 @@ void ApplyOverrideImpl(Scenario& s, const std::string& arg, Origins& origins) {
           }
         },
         map_field->access);
-    origins.keys[std::string(map_field->key)] = Origin{where, {}};
+    Origin& map_origin = origins.keys[std::string(map_field->key)];
+    std::erase_if(map_origin.entries, [&](const InputLocation& e) { return e.key == key; });
+    map_origin.entries.push_back(where);
+    map_origin.where = where;
     return;
   }
   if (f == nullptr) {
@@ -1324,6 +1329,19 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& file_lab
   }
   for (const std::string& o : overrides) ApplyOverrideImpl(s, o, origins);
   CheckScenario(s, origins, file_label);
+  for (const auto& [key, origin] : origins.keys) {
+    InputLocation where = origin.where;
+    where.key = key;
+    s.key_locations.push_back(where);
+    s.key_locations.insert(s.key_locations.end(), origin.entries.begin(), origin.entries.end());
+  }
+  // the sections too, for a key that was not given (Scenario::LocationOf falls back to them)
+  for (const auto& [section, where] : origins.sections) {
+    if (section.empty()) continue;
+    InputLocation at = where;
+    at.key = section;
+    s.key_locations.push_back(at);
+  }
   return s;
 }
 

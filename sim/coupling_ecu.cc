@@ -16,16 +16,23 @@ std::string Text(double v) {
   return buf;
 }
 
-// the scenario's controller; a refusal that names only the key gets the scenario file too
-// (the plugin loader's errors are found after the file was read)
+// the scenario's controller. A plugin's or an FMU's refusal is found after the scenario was
+// read and names only the key (a plugin) or the key and the .fmu (an FMU): it is moved to where
+// the scenario gives that key (file, line, column), the .fmu kept in the message. A refusal
+// with a line of its own (in an FMU's modelDescription.xml) already points at its culprit.
 std::unique_ptr<Controller> MakeScenarioController(const Scenario& s) {
   try {
     return MakeController(s.controller);
   } catch (const InputError& e) {
-    if (!e.where().file.empty() || s.source_file.empty()) throw;
-    InputLocation where = e.where();
-    where.file = s.source_file;
-    throw InputError(where, e.problem());
+    const InputLocation& refused = e.where();
+    if ((refused.line > 0 && !refused.file.empty()) || s.source_file.empty()) throw;
+    const InputLocation* given = s.LocationOf(refused.key);
+    InputLocation where = given != nullptr ? *given : InputLocation{s.source_file, 0, 0, ""};
+    where.key = refused.key;
+    std::string problem = e.problem();
+    if (!refused.file.empty() && refused.file != where.file)
+      problem = refused.file + ": " + problem;
+    throw InputError(where, problem);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,16 +108,19 @@ TEST(FmuCli, BadFmuIsExitTwoAndWritesNothing) {
       Awdsim("run " + scenario.string() + " --set controller.fmu=" + (dir / "text.fmu").string() +
              " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("text.fmu: key 'controller.fmu': not a readable FMU"), std::string::npos)
+  // where the scenario gives the key (here: the --set), the FMU named in the message
+  EXPECT_NE(r.err.find("--set:1:16: key 'controller.fmu': " + (dir / "text.fmu").string() +
+                       ": not a readable FMU"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(out));
   // a parameter the FMU does not have
   const Result p = Awdsim("run " + scenario.string() +
                           " --set controller.parameters.gain_s_m4=1 --out " + out.string());
   EXPECT_EQ(p.exit_code, 2);
-  EXPECT_NE(p.err.find("key 'controller.parameters.gain_s_m4': the FMU has no variable"),
-            std::string::npos)
+  EXPECT_NE(p.err.find("--set:1:33: key 'controller.parameters.gain_s_m4': "), std::string::npos)
       << p.err;
+  EXPECT_NE(p.err.find(".fmu: the FMU has no variable 'gain_s_m4'"), std::string::npos) << p.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -196,8 +200,16 @@ TEST(FmuCli, FmuWithItsOwnNamesIsWiredByTheScenariosMap) {
   const Result unmapped =
       Awdsim("run " + (dir / "unmapped.yaml").string() + " --out " + (dir / "x").string());
   EXPECT_EQ(unmapped.exit_code, 2);
-  EXPECT_NE(unmapped.err.find("key 'controller.fmu_map': the FMU input 'y' is not connected"),
+  // controller.fmu_map is not given: the message points at the controller section
+  const std::size_t at = text.find("\ncontroller:");
+  ASSERT_NE(at, std::string::npos);
+  const auto section_line =
+      2 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  EXPECT_NE(unmapped.err.find("unmapped.yaml:" + std::to_string(section_line) +
+                              ":1: key 'controller.fmu_map': "),
             std::string::npos)
+      << unmapped.err;
+  EXPECT_NE(unmapped.err.find("renamed.fmu: the FMU input 'y' is not connected"), std::string::npos)
       << unmapped.err;
   EXPECT_FALSE(fs::exists(dir / "x"));
 }

@@ -89,6 +89,7 @@ struct LoadFault {
   std::string extra;  // more controller keys
   std::string key;    // the key the message must name
   std::string text;   // and a part of what it says
+  int line;           // the scenario line it points at: the key's, its map's or its section's
 };
 
 TEST(PluginCli, PluginsThatCannotBeLoadedAreBadInput) {
@@ -96,18 +97,20 @@ TEST(PluginCli, PluginsThatCannotBeLoadedAreBadInput) {
   const fs::path not_elf = dir / "not_a_plugin.so";
   Write(not_elf, "not an ELF file\n");
   const std::vector<LoadFault> faults = {
-      {(dir / "missing.so").string(), "", "controller.library", "missing.so"},
-      {not_elf.string(), "", "controller.library", "cannot be loaded as a shared library"},
+      {(dir / "missing.so").string(), "", "controller.library", "missing.so", 8},
+      {not_elf.string(), "", "controller.library", "cannot be loaded as a shared library", 8},
       {AWDSIM_PLUGIN_FAULT_NO_SYMBOL, "", "controller.library",
-       "has no symbol 'awdsim_controller_plugin_v1'"},
+       "has no symbol 'awdsim_controller_plugin_v1'", 8},
       {AWDSIM_PLUGIN_FAULT_WRONG_ABI, "", "controller.library",
-       "plugin ABI version 99, this awdsim speaks version 1"},
+       "plugin ABI version 99, this awdsim speaks version 1", 8},
+      // controller.parameters not given: the controller section (line 6)
       {AWDSIM_PLUGIN_FAULT_CREATE_NULL, "", "controller.parameters",
-       "refused its parameters: stiffness_Pa_s_m3 is not to my liking"},
+       "refused its parameters: stiffness_Pa_s_m3 is not to my liking", 6},
       {AWDSIM_PLUGIN_FAULT_HEALTHY, "  parameters: {stiffness_Pa_s_m: 1e12}\n",
-       "controller.parameters.stiffness_Pa_s_m", "unknown parameter of plugin 'constant'"},
+       "controller.parameters.stiffness_Pa_s_m", "unknown parameter of plugin 'constant'", 9},
+      // a required entry missing: the map it belongs in
       {AWDSIM_PLUGIN_PI, "  parameters: {gain_s_m3: 1e6}\n",
-       "controller.parameters.integral_time_s", "required parameter of plugin 'plugin_pi'"},
+       "controller.parameters.integral_time_s", "required parameter of plugin 'plugin_pi'", 9},
   };
   for (const LoadFault& f : faults) {
     SCOPED_TRACE(f.library + " " + f.extra);
@@ -116,9 +119,15 @@ TEST(PluginCli, PluginsThatCannotBeLoadedAreBadInput) {
     const fs::path out = dir / "run";
     const Result r = Awdsim("run " + scenario.string() + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find(f.key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(scenario.string() + ":" + std::to_string(f.line) + ":"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("key '" + f.key + "'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(f.text), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
+    // awdsim check loads the controller too, and refuses alike
+    const Result c = Awdsim("check " + scenario.string());
+    EXPECT_EQ(c.exit_code, 2) << c.err;
+    EXPECT_EQ(c.err, r.err);
   }
   fs::remove_all(dir);
 }

@@ -90,8 +90,8 @@ TEST(ScenarioFields, EveryStructMemberIsRegistered) {
   EXPECT_EQ(RegisteredIn("controller"), MemberCount<ControllerParams>());
   EXPECT_EQ(RegisteredIn("solver"), MemberCount<SolverParams>());
   EXPECT_EQ(RegisteredIn("output"), MemberCount<OutputParams>());
-  // top level: the plain keys, one member per section, and source_file (not a key)
-  EXPECT_EQ(RegisteredIn("") + ScenarioSections().size() + 1, MemberCount<Scenario>());
+  // top level: the plain keys, one member per section, source_file and key_locations (not keys)
+  EXPECT_EQ(RegisteredIn("") + ScenarioSections().size() + 2, MemberCount<Scenario>());
   EXPECT_EQ(ScenarioSections(), (std::vector<std::string_view>{
                                     "coupling", "bench", "vehicle", "driveline", "tyres", "road",
                                     "driver", "can", "controller", "solver", "output"}));
