@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -26,6 +28,21 @@ namespace {
 constexpr std::size_t kMaxSuggestDistance = 3;
 // most cases a sweep may have (the table's case column and the resume bitmap stay small)
 constexpr std::size_t kMaxCases = 100'000'000;
+// A computed range point as the user means it: lerp(0.08, 0.32, 1/3) is 0.15999999999999998,
+// meant as 0.16. The shortest decimal of at most 15 significant digits within 4 ulp of x, else
+// x itself (1/3 has none: 0.333333333333333 is 6 ulp away); a point moved so is the same case to
+// 1e-15 relative.
+double ShortestNearby(double x) {
+  for (int digits = 1; digits <= 15; ++digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    const double near = std::strtod(text, nullptr);
+    if (std::abs(near - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(x))
+      return near;
+  }
+  return x;
+}
+
 // range with a step: a last point within this fraction of the step of `stop` is `stop`
 // (decimal steps such as 0.1 are not exact in binary)
 constexpr double kStepEndRelTol = 1e-9;
@@ -263,7 +280,8 @@ std::vector<std::string> RangeValues(const SpecParser& p, const YAML::Node& rang
                std::string(field.TypeName()));
   }
   std::vector<std::string> values;
-  for (double x : points) {
+  for (double& x : points) {
+    x = ShortestNearby(x);
     if (field.type == FieldType::kInt && x != std::round(x)) {
       p.Fail(
           range, where,

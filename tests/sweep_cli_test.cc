@@ -108,8 +108,9 @@ TEST_F(SweepCli, TableHasOneRowPerCaseInCaseOrder) {
     EXPECT_EQ(line.substr(line.size() - 4), ",ok,") << line;
   }
   EXPECT_FALSE(std::getline(in, line));
-  // case 5 = gain 9.89e5 (index 1) x Ti 0.16 (index 1); its values as the case was given them
-  EXPECT_NE(Reference().find("\n5,9.89e5,0.15999999999999998,"), std::string::npos);
+  // case 5 = gain 9.89e5 (index 1) x Ti 0.16 (index 1, lerp's 0.15999999999999998 as the 0.16
+  // it is meant as); its values as the case was given them
+  EXPECT_NE(Reference().find("\n5,9.89e5,0.16,"), std::string::npos);
 }
 
 TEST_F(SweepCli, TwoJobsGiveTheSameTableAsOne) {

@@ -83,12 +83,29 @@ TEST(SweepSpec, RangesEndExactlyAtStopAndTheirTextReadsBackExactly) {
   ASSERT_EQ(spec.axes[0].values.size(), 7u);
   EXPECT_EQ(spec.axes[0].values.front(), "0.1");
   EXPECT_EQ(spec.axes[0].values.back(), "0.7");  // std::lerp is exact at t = 1
+  // the computed points as the decimals they are meant as (lerp gives 0.30000000000000004 for
+  // k = 2), each within 4 ulp of the computed double
+  EXPECT_THAT(spec.axes[0].values,
+              ::testing::ElementsAre("0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7"));
   for (std::size_t k = 0; k < 7; ++k) {
-    const double expected = std::lerp(0.1, 0.7, static_cast<double>(k) / 6.0);
-    EXPECT_EQ(Parse(spec.axes[0].values[k]), expected);  // shortest round-trip text: exact
+    const double computed = std::lerp(0.1, 0.7, static_cast<double>(k) / 6.0);
+    EXPECT_LE(std::abs(Parse(spec.axes[0].values[k]) - computed),
+              4.0 * std::numeric_limits<double>::epsilon() * computed);
   }
   // 0.1 + 2 * 0.1 = 0.30000000000000004 is within 1e-9 step of stop: the last point is stop
   EXPECT_THAT(spec.axes[1].values, ::testing::ElementsAre("0.1", "0.2", "0.3"));
+}
+
+TEST(SweepSpec, RangePointsWithoutAShortDecimalKeepTheirFullText) {
+  // thirds: 2/3 has a 15-digit decimal within 4 ulp (0.666666666666667 is 1.5 ulp away), 1/3
+  // none (0.333333333333333 is 6 ulp away): it keeps its shortest round-trip text
+  const SweepSpec spec = Load(
+      "base: pi_10rpm.yaml\n"
+      "axes:\n"
+      "  - {key: controller.gain_s_m3, range: {start: 0, stop: 1, count: 4}}\n");
+  EXPECT_THAT(spec.axes[0].values,
+              ::testing::ElementsAre("0", "0.3333333333333333", "0.666666666666667", "1"));
+  EXPECT_EQ(Parse(spec.axes[0].values[1]), 1.0 / 3.0);
 }
 
 TEST(SweepSpec, LatinHypercubePutsOneSampleInEachStratumOfEachKey) {
