@@ -6,6 +6,9 @@
 //                               in-process (the ABI's struct copies and checks, no dlopen)
 //   BM_ControllerStepPlugin/builtin_pi_so   the same PI from a dlopen'd shared library
 //   BM_ControllerStepPlugin/plugin_pi_c     the C example plugin (examples/plugin_pi)
+//   BM_ControllerStepFmu/pi_fmu  the same PI code as an FMI 2.0 co-simulation FMU
+//                                (examples/fmu_pi, scenarios/bench/fmu_pi_10rpm.yaml): the
+//                                fmi2Set*/fmi2DoStep/fmi2Get* calls of one step
 //
 // The types are every allowed value of controller.type in the scenario registry except the
 // ones that are not built-ins (plugin, fmu), so a type added later is measured without editing
@@ -137,6 +140,21 @@ void BM_ControllerStepPlugin(benchmark::State& state, const std::string& library
   StepLoop(state, *c, Inputs(p));
 }
 
+void BM_ControllerStepFmu(benchmark::State& state) {
+  awdsim::Scenario s;
+  std::unique_ptr<awdsim::Controller> c;
+  try {
+    s = awdsim::LoadScenarioFile(
+        std::string(AWDSIM_SOURCE_DIR) + "/scenarios/bench/fmu_pi_10rpm.yaml",
+        {std::string("controller.fmu=") + AWDSIM_PI_FMU});
+    c = awdsim::MakeController(s.controller);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  StepLoop(state, *c, Inputs(s.controller));
+}
+
 // registered at start-up from the registry's list of controller types
 const bool kRegistered = [] {
   const awdsim::FieldSpec* type = awdsim::FindField("controller.type");
@@ -156,6 +174,8 @@ const bool kRegistered = [] {
   benchmark::RegisterBenchmark("BM_ControllerStepPlugin/plugin_pi_c", [](benchmark::State& st) {
     BM_ControllerStepPlugin(st, AWDSIM_PLUGIN_PI);
   })->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark("BM_ControllerStepFmu/pi_fmu", BM_ControllerStepFmu)
+      ->Unit(benchmark::kNanosecond);
   return true;
 }();
 
