@@ -2,4 +2,6 @@ awdsim_library(awdsim_numerics SOURCES cvode_solver.cc cvode_dense_lu.cc dense_l
 
 if(AWDSIM_BUILD_TESTS)
   awdsim_test(numerics_test SOURCES test/dense_lu_test.cc DEPS awdsim_numerics)
+  # its own binary: the allocation counter replaces operator new for the whole executable
+  awdsim_test(numerics_no_allocation_test SOURCES test/no_allocation_test.cc DEPS awdsim_numerics)
 endif()

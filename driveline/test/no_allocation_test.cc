@@ -1,5 +1,5 @@
-// The driveline's Rhs, Jacobian, Evaluate and SetInputs allocate nothing (CONVENTIONS: "the
-// stepping loop allocates nothing; a test can count that"). The count comes from
+// The driveline's Rhs, both Jacobians, the Evaluates and SetInputs allocate nothing (CONVENTIONS:
+// "the stepping loop allocates nothing; a test can count that"). The count comes from
 // common/test/allocation_counter.h, which replaces operator new for this test binary.
 
 #include <cstdlib>
@@ -38,7 +38,9 @@ TEST(DrivelineModel, RhsJacobianAndEvaluateAllocateNothing) {
       model.SetInputs(in);
       model.Rhs(0.0, y, ydot);
       model.Jacobian(0.0, y, jac);
-      sum += model.Evaluate(y).engine_torque_Nm + ydot[0] + jac(0, 0);
+      model.ColumnByColumnJacobian(0.0, y, jac);
+      sum += model.Evaluate(y).engine_torque_Nm + model.Evaluate(y, 0.5e-3).tyre[0].fx_N +
+             model.EvaluateWithoutTyres(y).engine_torque_Nm + ydot[0] + jac(0, 0);
     }
     EXPECT_EQ(test::AllocationCount() - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
