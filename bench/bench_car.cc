@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include <nvector/nvector_serial.h>
 #include <ode/ode.h>
 #include <sundials/sundials_dense.h>
 
@@ -32,8 +33,8 @@
 #include "coupling/pressure_sensor_chain.h"
 #include "coupling/valve_actuator.h"
 #include "driveline/driveline_model.h"
+#include "numerics/cvode_dense_lu.h"
 #include "numerics/cvode_solver.h"
-#include "numerics/dense_lu.h"
 #include "scenarios/scenario_loader.h"
 #include "sim/car_simulation.h"
 #include "tyres/magic_formula_tyre.h"
@@ -577,9 +578,10 @@ void BM_DenseLuSolve(benchmark::State& state) { BM_DenseLinearSolver(state, fals
 BENCHMARK(BM_DenseLuFactor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseLuSolve)->Unit(benchmark::kNanosecond);
 
-// the same work with numerics/dense_lu.h, the default linear solver (solver.linear_solver:
-// dense_lu): M copied in and factorised, one solve
-void BM_OwnDenseLinearSolver(benchmark::State& state, bool factor) {
+// the same work with the default linear solver (solver.linear_solver: dense_lu,
+// numerics/cvode_dense_lu.h: Eigen storage and Eigen's LU), through the SUNDIALS interface CVODE
+// calls: M copied into the matrix and SUNLinSolSetup; one SUNLinSolSolve
+void BM_EigenDenseLinearSolver(benchmark::State& state, bool factor) {
   const awdsim::Scenario scenario = awdsim::LoadScenarioFile(Src(kLaunch));
   CarLoop car(scenario);
   awdsim::DrivelineModel& model = car.driveline();
@@ -587,26 +589,36 @@ void BM_OwnDenseLinearSolver(benchmark::State& state, bool factor) {
   Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
   model.Jacobian(0.0, car.initial_state(), jac);
   const Eigen::MatrixXd m_matrix = Eigen::MatrixXd::Identity(n, n) - kStep_s * jac;
-  Eigen::MatrixXd lu = m_matrix;
-  std::vector<int> pivots(static_cast<std::size_t>(n));
-  if (awdsim::DenseLuFactor(lu.data(), n, pivots.data()) != 0) state.SkipWithError("singular");
-  Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
+  SUNContext context = nullptr;
+  SUNContext_Create(nullptr, &context);
+  SUNMatrix a = awdsim::NewContiguousDenseMatrix(n, context);
+  SUNLinearSolver ls = awdsim::NewDenseLuSolver(n, context);
+  N_Vector x = N_VNew_Serial(n, context);
+  N_Vector b = N_VNew_Serial(n, context);
+  Eigen::Map<Eigen::MatrixXd> data(awdsim::ContiguousDenseData(a), n, n);
+  data = m_matrix;
+  if (SUNLinSolSetup(ls, a) != SUNLS_SUCCESS) state.SkipWithError("singular");
   for (auto _ : state) {
     if (factor) {
-      lu = m_matrix;
-      benchmark::DoNotOptimize(awdsim::DenseLuFactor(lu.data(), n, pivots.data()));
+      data = m_matrix;
+      benchmark::DoNotOptimize(SUNLinSolSetup(ls, a));
     } else {
-      b.setOnes();
-      awdsim::DenseLuSolve(lu.data(), n, pivots.data(), b.data());
-      benchmark::DoNotOptimize(b.data());
+      N_VConst(1.0, b);
+      SUNLinSolSolve(ls, a, x, b, 0.0);
+      benchmark::DoNotOptimize(N_VGetArrayPointer(x));
     }
     benchmark::ClobberMemory();
   }
+  N_VDestroy(b);
+  N_VDestroy(x);
+  SUNLinSolFree(ls);
+  SUNMatDestroy(a);
+  SUNContext_Free(&context);
 }
-void BM_OwnLuFactor(benchmark::State& state) { BM_OwnDenseLinearSolver(state, true); }
-void BM_OwnLuSolve(benchmark::State& state) { BM_OwnDenseLinearSolver(state, false); }
-BENCHMARK(BM_OwnLuFactor)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_OwnLuSolve)->Unit(benchmark::kNanosecond);
+void BM_EigenLuFactor(benchmark::State& state) { BM_EigenDenseLinearSolver(state, true); }
+void BM_EigenLuSolve(benchmark::State& state) { BM_EigenDenseLinearSolver(state, false); }
+BENCHMARK(BM_EigenLuFactor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EigenLuSolve)->Unit(benchmark::kNanosecond);
 
 // ---------------------------------------------------------------------------------------------
 // 5. the whole launch through CarSimulation, per macro step

@@ -2,25 +2,26 @@
 
 #include <sundials/sundials_nvector.h>
 
-#include <algorithm>
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <new>
-#include <vector>
-
-#include "numerics/dense_lu.h"
 
 namespace awdsim {
 namespace {
 
+// ---- the matrix: one Eigen::MatrixXd, column-major ----
+
 struct MatrixContent {
-  int n;
-  std::vector<double> data;  // column-major n×n
+  Eigen::MatrixXd m;
 };
 
-MatrixContent& Content(SUNMatrix a) { return *static_cast<MatrixContent*>(a->content); }
+Eigen::MatrixXd& Data(SUNMatrix a) { return static_cast<MatrixContent*>(a->content)->m; }
 
 SUNMatrix_ID MatrixGetId(SUNMatrix) { return SUNMATRIX_CUSTOM; }
 
-SUNMatrix MatrixClone(SUNMatrix a) { return NewContiguousDenseMatrix(Content(a).n, a->sunctx); }
+SUNMatrix MatrixClone(SUNMatrix a) {
+  return NewContiguousDenseMatrix(static_cast<int>(Data(a).rows()), a->sunctx);
+}
 
 void MatrixDestroy(SUNMatrix a) {
   if (a == nullptr) return;
@@ -30,34 +31,37 @@ void MatrixDestroy(SUNMatrix a) {
 }
 
 int MatrixZero(SUNMatrix a) {
-  std::fill(Content(a).data.begin(), Content(a).data.end(), 0.0);
+  Data(a).setZero();
   return SUNMAT_SUCCESS;
 }
 
-// B = A
+// B = A (same size: no allocation)
 int MatrixCopy(SUNMatrix a, SUNMatrix b) {
-  if (Content(a).n != Content(b).n) return SUNMAT_ILL_INPUT;
-  std::copy(Content(a).data.begin(), Content(a).data.end(), Content(b).data.begin());
+  if (Data(a).rows() != Data(b).rows()) return SUNMAT_ILL_INPUT;
+  Data(b) = Data(a);
   return SUNMAT_SUCCESS;
 }
 
 // A = c·A + I
 int MatrixScaleAddI(realtype c, SUNMatrix a) {
-  MatrixContent& m = Content(a);
-  for (double& v : m.data) v *= c;
-  for (int i = 0; i < m.n; ++i) m.data[static_cast<std::size_t>(i) * m.n + i] += 1.0;
+  Eigen::MatrixXd& m = Data(a);
+  m *= c;
+  m.diagonal().array() += 1.0;
   return SUNMAT_SUCCESS;
 }
 
 int MatrixSpace(SUNMatrix a, long* real_words, long* int_words) {
-  *real_words = static_cast<long>(Content(a).data.size());
-  *int_words = 1;
+  *real_words = static_cast<long>(Data(a).size());
+  *int_words = 2;
   return SUNMAT_SUCCESS;
 }
 
+// ---- the solver: Eigen's LU with partial pivoting, its storage kept across setups ----
+
 struct SolverContent {
-  int n;
-  std::vector<int> pivots;
+  explicit SolverContent(int n) : lu(n), x(n) {}
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd x;  // the solution, before it is copied into CVODE's vector
   sunindextype last_flag{0};
 };
 
@@ -73,25 +77,40 @@ int SolverInitialize(SUNLinearSolver s) {
 
 int SolverSetup(SUNLinearSolver s, SUNMatrix a) {
   SolverContent& c = Content(s);
-  if (a == nullptr || Content(a).n != c.n) {
+  if (a == nullptr || Data(a).rows() != c.x.size()) {
     c.last_flag = SUNLS_ILL_INPUT;
     return SUNLS_ILL_INPUT;
   }
-  const int flag = DenseLuFactor(Content(a).data.data(), c.n, c.pivots.data());
-  c.last_flag = flag;
-  // singular or non-finite: recoverable, CVODE retries with a smaller step
-  return flag == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  // a non-finite entry (a Jacobian from a right-hand side that overflowed) or an exactly
+  // singular matrix: recoverable, CVODE retries with a smaller step
+  if (!Data(a).allFinite()) {
+    c.last_flag = -1;
+    return SUNLS_LUFACT_FAIL;
+  }
+  c.lu.compute(Data(a));  // same size as before: Eigen reuses its storage
+  const auto pivots = c.lu.matrixLU().diagonal().array();
+  if ((pivots == 0.0).any()) {
+    Eigen::Index column = 0;
+    (pivots == 0.0).cast<int>().maxCoeff(&column);
+    c.last_flag = static_cast<sunindextype>(column) + 1;  // as SUNDIALS' dense LU reports it
+    return SUNLS_LUFACT_FAIL;
+  }
+  c.last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
 }
 
-int SolverSolve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype /*tol*/) {
+int SolverSolve(SUNLinearSolver s, SUNMatrix /*a: factorised in setup*/, N_Vector x, N_Vector b,
+                realtype /*tol*/) {
   SolverContent& c = Content(s);
-  N_VScale(1.0, b, x);
   double* xd = N_VGetArrayPointer(x);
-  if (xd == nullptr) {
+  const double* bd = N_VGetArrayPointer(b);
+  if (xd == nullptr || bd == nullptr) {
     c.last_flag = SUNLS_MEM_NULL;
     return SUNLS_MEM_NULL;
   }
-  DenseLuSolve(Content(a).data.data(), c.n, c.pivots.data(), xd);
+  const Eigen::Index n = c.x.size();
+  c.x = c.lu.solve(Eigen::Map<const Eigen::VectorXd>(bd, n));
+  Eigen::Map<Eigen::VectorXd>(xd, n) = c.x;  // x and b may be the same vector
   c.last_flag = SUNLS_SUCCESS;
   return SUNLS_SUCCESS;
 }
@@ -99,8 +118,9 @@ int SolverSolve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype
 sunindextype SolverLastFlag(SUNLinearSolver s) { return Content(s).last_flag; }
 
 int SolverSpace(SUNLinearSolver s, long* real_words, long* int_words) {
-  *real_words = 0;
-  *int_words = 2 + Content(s).n;
+  const long n = static_cast<long>(Content(s).x.size());
+  *real_words = n * n + n;
+  *int_words = 2 * n;
   return SUNLS_SUCCESS;
 }
 
@@ -125,7 +145,7 @@ SUNMatrix NewContiguousDenseMatrix(int n, SUNContext context) {
   a->ops->scaleaddi = MatrixScaleAddI;
   a->ops->space = MatrixSpace;
   try {
-    a->content = new MatrixContent{n, std::vector<double>(static_cast<std::size_t>(n) * n, 0.0)};
+    a->content = new MatrixContent{Eigen::MatrixXd::Zero(n, n)};
   } catch (const std::bad_alloc&) {
     SUNMatFreeEmpty(a);
     return nullptr;
@@ -133,7 +153,7 @@ SUNMatrix NewContiguousDenseMatrix(int n, SUNContext context) {
   return a;
 }
 
-double* ContiguousDenseData(SUNMatrix matrix) { return Content(matrix).data.data(); }
+double* ContiguousDenseData(SUNMatrix matrix) { return Data(matrix).data(); }
 
 SUNLinearSolver NewDenseLuSolver(int n, SUNContext context) {
   SUNLinearSolver s = SUNLinSolNewEmpty(context);
@@ -147,7 +167,7 @@ SUNLinearSolver NewDenseLuSolver(int n, SUNContext context) {
   s->ops->space = SolverSpace;
   s->ops->free = SolverFree;
   try {
-    s->content = new SolverContent{n, std::vector<int>(static_cast<std::size_t>(n), 0), 0};
+    s->content = new SolverContent(n);
   } catch (const std::bad_alloc&) {
     SUNLinSolFreeEmpty(s);
     return nullptr;

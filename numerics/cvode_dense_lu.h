@@ -1,14 +1,14 @@
 #pragma once
 /// @file
-/// A dense SUNMatrix over one contiguous column-major block, and a SUNLinearSolver that
-/// factorises it with numerics/dense_lu.h, for CvodeSolver (CvodeLinearSolver::kDenseLu).
+/// A dense SUNMatrix over one Eigen::MatrixXd, and a SUNLinearSolver that factorises it with
+/// Eigen's LU with partial pivoting, for CvodeSolver (CvodeLinearSolver::kDenseLu).
 ///
 /// Why: CVODE's dense path forms M = I − γ·J at every linear-solver setup (a copy of the saved
 /// Jacobian, then scale-add-identity) and factorises it; SUNDIALS' own dense matrix does the
-/// copy and the scale-add element by element through column pointers, and its LU updates every
-/// trailing column. On the 27-state driveline this module's matrix operations are contiguous
-/// loops and its LU skips exact-zero multipliers (bench/README.md: measured side by side).
-/// The results agree with SUNDIALS' dense solver to rounding (same pivot order).
+/// copy and the scale-add element by element through column pointers, and its LU is a plain
+/// column loop. Here the matrix operations are Eigen expressions on contiguous storage and the
+/// LU is Eigen's (blocked, vectorised); bench/README.md measures both side by side. The results
+/// agree with SUNDIALS' dense solver to rounding.
 ///
 /// Both objects follow SUNDIALS' generic interfaces (sundials_matrix.h, sundials_linearsolver.h):
 /// ids SUNMATRIX_CUSTOM and SUNLINEARSOLVER_CUSTOM, type SUNLINEARSOLVER_DIRECT. Setup returns

@@ -43,7 +43,7 @@ class OdeSystem {
 /// The linear solver of CVODE's Newton iteration. Both are dense LU with partial pivoting and
 /// give the same solution to rounding.
 enum class CvodeLinearSolver {
-  kDenseLu,        ///< numerics/cvode_dense_lu.h: contiguous storage, skips zero multipliers
+  kDenseLu,        ///< numerics/cvode_dense_lu.h: Eigen storage and Eigen's LU (the default)
   kSundialsDense,  ///< SUNDIALS' SUNDenseMatrix + SUNLinSol_Dense (the reference)
 };
 

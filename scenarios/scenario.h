@@ -93,7 +93,7 @@ struct SolverParams {
   /// next macro step replaces (an O(h^2) change of the input). The bench's inputs are constant
   /// between restarts, so there both give the same solution.
   bool stop_at_macro_steps{false};
-  /// the Newton iteration's linear solver: "dense_lu" (numerics/cvode_dense_lu.h) or
+  /// the Newton iteration's linear solver: "dense_lu" (numerics/cvode_dense_lu.h, Eigen's LU) or
   /// "sundials_dense" (SUNDIALS' own dense solver, the reference; same results to rounding)
   std::string linear_solver{"dense_lu"};
 };

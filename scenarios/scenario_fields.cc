@@ -881,7 +881,7 @@ std::vector<FieldSpec> BuildFields() {
                     "stop CVODE at every macro step (true), or let its steps run past on the "
                     "extrapolated chassis data (false: about half the steps)"));
   e.push_back(Entry(AWDSIM_FIELD(solver.linear_solver),
-                    "CVODE's linear solver: dense_lu (this project's, faster) or sundials_dense "
+                    "CVODE's linear solver: dense_lu (Eigen's LU, faster) or sundials_dense "
                     "(SUNDIALS' own, the reference); both dense LU, same results to rounding")
                   .OneOf({"dense_lu", "sundials_dense"}));
 

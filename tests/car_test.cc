@@ -216,11 +216,10 @@ TEST(Car, NeedleStepsRestartOnlyTheHaldexCoupling) {
   }
 }
 
-// The default linear solver (numerics/dense_lu.h) and SUNDIALS' own dense solver pivot alike
-// and do the same arithmetic, so CVODE takes the same steps; the metrics agree to rounding.
-// Measured on x86-64 GCC: equal to every digit. Tolerance: the regression suite's 1e-4 relative,
-// for a compiler that contracts a multiply-add in one of the two and so perturbs CVODE's step
-// choices at rtol level.
+// The default linear solver (numerics/cvode_dense_lu.h, Eigen's LU) and SUNDIALS' own dense
+// solver both factorise with partial pivoting; their solutions differ by rounding, which can move
+// CVODE's step choices (measured: 3139 against 3143 steps in this 3 s launch). The metrics agree
+// within the regression suite's 1e-4 relative, the build-up time within 0.1 ms.
 TEST(Car, OwnDenseLuAgreesWithSundialsDense) {
   const CarRun own = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=3"});
   const CarRun ref = RunCar("launch_gravel_2nd_30kmh.yaml",
