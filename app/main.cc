@@ -23,7 +23,6 @@
 #include "common/input_error.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
-#include "sim/coupling_ecu.h"
 #include "sim/run_scenario.h"
 #include "tyres/magic_formula_tyre.h"
 #include "tyres/tir_file.h"
@@ -225,7 +224,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) {
       // the controller as a run makes it: a plugin's or an FMU's refusal of its parameters is
       // bad input that only loading it can find
-      const awdsim::CouplingEcu ecu(scenario);
+      awdsim::CheckController(scenario);
       std::fputs(awdsim::DumpResolvedYaml(scenario).c_str(), stdout);
       return kExitOk;
     }

@@ -63,17 +63,6 @@ Road MakeRoad(const Scenario& s) {
   return Road(mu, std::move(patches));
 }
 
-// what the ECU knows of the car beyond the bus signals: the torque ratio i_g·i_f/i_r of the
-// selected gear (the gearbox reports its gear; the car does not shift during a run), unless
-// the scenario gives the ECU its own number
-Scenario WithEcuKnowledge(Scenario s) {
-  if (std::isnan(s.controller.ecu_torque_ratio)) {
-    s.controller.ecu_torque_ratio =
-        s.driveline.FrontOverallRatio() / s.driveline.RearFinalDriveRatio();
-  }
-  return s;
-}
-
 // the ECU's differential speed from the wheel speeds it is given (propshaft twist neglected):
 // the angle gear's input speed minus the rear final drive's
 double EcuSlipSpeed_rad_s(const DrivelineParams& dp, const std::array<double, 4>& wheel_rad_s) {
@@ -118,6 +107,14 @@ std::vector<std::string> CarSimulation::ChannelNames() {
         "esp_active", "bus_vehicle_speed_m_s", "bus_slip_speed_rad_s"})
     n.push_back(name);
   return n;
+}
+
+Scenario WithEcuKnowledge(Scenario s) {
+  if (std::isnan(s.controller.ecu_torque_ratio)) {
+    s.controller.ecu_torque_ratio =
+        s.driveline.FrontOverallRatio() / s.driveline.RearFinalDriveRatio();
+  }
+  return s;
 }
 
 CarSimulation::CarSimulation(const Scenario& scenario)

@@ -41,6 +41,12 @@
 
 namespace awdsim {
 
+/// The car scenario as its ECU is built from it: what the ECU knows of the car beyond the bus
+/// signals, the torque ratio i_g·i_f/i_r of the selected gear (the gearbox reports its gear;
+/// the car does not shift during a run), filled into controller.ecu_torque_ratio unless the
+/// scenario gives the ECU its own number.
+Scenario WithEcuKnowledge(Scenario s);
+
 class CarSimulation {
  public:
   /// Channel names, in column order. time_s first.

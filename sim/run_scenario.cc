@@ -9,6 +9,8 @@
 #include "output/csv_writer.h"
 #include "output/run_output.h"
 #include "scenarios/scenario_loader.h"
+#include "sim/car_simulation.h"
+#include "sim/coupling_ecu.h"
 
 namespace awdsim {
 namespace {
@@ -106,6 +108,10 @@ std::string TimeseriesCsv(const SignalTable& signals, int decimation) {
   csv.Reserve(signals.rows() / every + 1);
   for (std::size_t r = 0; r < signals.rows(); r += every) csv.AddRow(signals.Row(r));
   return csv.Take();  // moved out: the text is megabytes
+}
+
+void CheckController(const Scenario& scenario) {
+  const CouplingEcu ecu(scenario.kind == "vehicle" ? WithEcuKnowledge(scenario) : scenario);
 }
 
 RunReport SimulateScenario(const Scenario& scenario, RunFiles* files) {

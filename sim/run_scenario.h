@@ -32,6 +32,11 @@ struct RunReport {
   std::string summary;           ///< the short human-readable summary the CLI prints
 };
 
+/// Builds the scenario's controller as a run builds it (the car's with what its ECU knows of the
+/// car) and drops it: a plugin or an FMU checks its parameters and wiring. Throws InputError
+/// with the scenario location of the key it refuses. For `awdsim check`.
+void CheckController(const Scenario& scenario);
+
 /// Simulates and formats the three output files in memory (no disk I/O).
 RunReport SimulateScenario(const Scenario& scenario, RunFiles* files);
 

@@ -36,6 +36,23 @@ TEST(Cli, HelpTeachesAndExitsZero) {
   EXPECT_NE(run.out.find("--out"), std::string::npos);
 }
 
+// check builds the controller as run does (the car's with the torque ratio its ECU knows):
+// every shipped scenario passes it. (The FMU scenario names a build product; tests/fmu_cli_test.cc
+// runs it with this build's FMU.)
+TEST(Cli, CheckAcceptsEveryShippedScenario) {
+  int checked = 0;
+  for (const char* dir : {"scenarios/bench", "scenarios/vehicle"}) {
+    for (const auto& entry : fs::directory_iterator(Src(dir))) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() != ".yaml" || name.rfind("fmu_", 0) == 0) continue;
+      const Result r = Awdsim("check " + entry.path().string());
+      EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 20);
+}
+
 TEST(Cli, UsageErrorIsExitTwo) {
   EXPECT_EQ(Awdsim("").exit_code, 2);
   EXPECT_EQ(Awdsim("frobnicate").exit_code, 2);
