@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "common/edit_distance.h"
 #include "common/input_error.h"
 #include "metrics/metric_catalog.h"
 #include "scenarios/scenario_fields.h"
@@ -303,21 +304,6 @@ bool MatchesCharset(std::string_view charset, std::string_view value) {
 
 // ---------------------------------------------------------------------------------------
 // did you mean
-
-std::size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // "; did you mean 'x'?" or ""
 std::string Suggestion(std::string_view unknown_key, bool offer_sections) {
