@@ -12,23 +12,14 @@
 #include "common/input_error.h"
 #include "output/json_writer.h"
 #include "output/run_output.h"
+#include "regress/yaml_fail.h"
 
 namespace awdsim {
 namespace {
 
 constexpr const char* kFormat = "awdsim-regression-baseline-1";
 
-[[noreturn]] void Fail(const std::string& file, const YAML::Mark& mark, const std::string& key,
-                       const std::string& problem) {
-  InputLocation where;
-  where.file = file;
-  if (!mark.is_null()) {
-    where.line = mark.line + 1;
-    where.column = mark.column + 1;
-  }
-  where.key = key;
-  throw InputError(where, problem);
-}
+using regress_detail::Fail;
 
 std::string Text(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsScalar()) Fail(file, node.Mark(), key, "expected a string");

@@ -13,21 +13,12 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "regress/yaml_fail.h"
 
 namespace awdsim {
 namespace {
 
-[[noreturn]] void Fail(const std::string& file, const YAML::Mark& mark, const std::string& key,
-                       const std::string& problem) {
-  InputLocation where;
-  where.file = file;
-  if (!mark.is_null()) {
-    where.line = mark.line + 1;
-    where.column = mark.column + 1;
-  }
-  where.key = key;
-  throw InputError(where, problem);
-}
+using regress_detail::Fail;
 
 std::string Text(const YAML::Node& root, const char* key) {
   const YAML::Node n = root[key];

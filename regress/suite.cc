@@ -13,6 +13,7 @@
 
 #include "common/input_error.h"
 #include "metrics/metric_catalog.h"
+#include "regress/yaml_fail.h"
 
 namespace awdsim {
 namespace {
@@ -21,17 +22,7 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kNameCharset = "A-Za-z0-9_.-";
 
-[[noreturn]] void Fail(const std::string& file, const YAML::Mark& mark, const std::string& key,
-                       const std::string& problem) {
-  InputLocation where;
-  where.file = file;
-  if (!mark.is_null()) {
-    where.line = mark.line + 1;
-    where.column = mark.column + 1;
-  }
-  where.key = key;
-  throw InputError(where, problem);
-}
+using regress_detail::Fail;
 
 bool IsNameChar(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
