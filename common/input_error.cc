@@ -1,5 +1,7 @@
 #include "common/input_error.h"
 
+#include <cstdio>
+
 namespace awdsim {
 namespace {
 
@@ -20,5 +22,17 @@ std::string Format(const InputLocation& where, const std::string& problem) {
 
 InputError::InputError(InputLocation where, const std::string& problem)
     : std::runtime_error(Format(where, problem)), where_(std::move(where)), problem_(problem) {}
+
+void RefuseKey(const std::string& key, const std::string& problem) {
+  InputLocation where;
+  where.key = key;
+  throw InputError(where, problem);
+}
+
+std::string NumberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 }  // namespace awdsim

@@ -30,6 +30,13 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// Throws InputError for `key` with no place: for checks that run after the input was read (a
+/// controller's parameters), whose caller puts the place in (sim/coupling_ecu.cc).
+[[noreturn]] void RefuseKey(const std::string& key, const std::string& problem);
+
+/// `v` with all 17 significant digits ("%.17g"), for messages that quote a value exactly.
+std::string NumberText(double v);
+
 /// A failure of the simulation itself (solver failure, NaN state): exit code 1.
 class SimulationError : public std::runtime_error {
  public:

@@ -21,28 +21,17 @@
 namespace awdsim {
 namespace {
 
-[[noreturn]] void Refuse(const std::string& key, const std::string& problem) {
-  InputLocation where;
-  where.key = key;
-  throw InputError(where, problem);
-}
-
-std::string Text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // n + 1 >= 2 boundaries, each > 0 and finite, strictly increasing
 void CheckBoundaries(const std::string& key, const std::vector<double>& b) {
-  if (b.size() < 2) Refuse(key, "needs at least 2 boundaries (one interval)");
+  if (b.size() < 2) RefuseKey(key, "needs at least 2 boundaries (one interval)");
   for (std::size_t i = 0; i < b.size(); ++i) {
     if (!(b[i] > 0.0) || !std::isfinite(b[i])) {
-      Refuse(key, "entry " + std::to_string(i + 1) + " = " + Text(b[i]) + " must be > 0");
+      RefuseKey(key, "entry " + std::to_string(i + 1) + " = " + NumberText(b[i]) + " must be > 0");
     }
     if (i > 0 && !(b[i] > b[i - 1])) {
-      Refuse(key, "boundaries must be strictly increasing: entry " + std::to_string(i + 1) + " = " +
-                      Text(b[i]) + " <= entry " + std::to_string(i) + " = " + Text(b[i - 1]));
+      RefuseKey(key, "boundaries must be strictly increasing: entry " + std::to_string(i + 1) +
+                         " = " + NumberText(b[i]) + " <= entry " + std::to_string(i) + " = " +
+                         NumberText(b[i - 1]));
     }
   }
 }
@@ -55,42 +44,43 @@ void CheckControllerParams(const ControllerParams& params) {
       type == "pi" || type == "p" || type == "three_point" || type == "pi_scheduled";
   const bool torque_share = params.setpoint_source == "torque_share";
   if (closed_loop && !torque_share && params.pressure_setpoint_schedule.empty()) {
-    Refuse("controller.pressure_setpoint_schedule",
-           "required key is missing (needed because controller.type is '" + type + "')");
+    RefuseKey("controller.pressure_setpoint_schedule",
+              "required key is missing (needed because controller.type is '" + type + "')");
   }
   // the torque ratio the ECU knows: the car master fills it in, a bench scenario must give it
   // (an FMU reads the torque-share set-point through its input pressure_setpoint_Pa)
   const bool reads_torque_share = (closed_loop || type == "fmu") && torque_share;
   if ((type == "existing" || reads_torque_share) && !(params.ecu_torque_ratio > 0.0)) {
-    Refuse("controller.ecu_torque_ratio",
-           "required key is missing (needed because controller.type is '" + type + "'" +
-               (type == "existing" ? "" : " with controller.setpoint_source 'torque_share'") +
-               "; the car fills it in from the driveline, a bench scenario must give it)");
+    RefuseKey("controller.ecu_torque_ratio",
+              "required key is missing (needed because controller.type is '" + type + "'" +
+                  (type == "existing" ? "" : " with controller.setpoint_source 'torque_share'") +
+                  "; the car fills it in from the driveline, a bench scenario must give it)");
   }
   if (type == "p" && !(params.gain_s_m3 > 0.0)) {
-    Refuse("controller.gain_s_m3",
-           "required key is missing (needed because controller.type is "
-           "'p'); expected a number > 0");
+    RefuseKey("controller.gain_s_m3",
+              "required key is missing (needed because controller.type is "
+              "'p'); expected a number > 0");
   }
   if (type == "p" && !(params.p_bias_Pa_s_m3 > 0.0)) {
-    Refuse("controller.p_bias_Pa_s_m3",
-           "required key is missing (needed because controller.type is 'p')");
+    RefuseKey("controller.p_bias_Pa_s_m3",
+              "required key is missing (needed because controller.type is 'p')");
   }
   if (type != "pi_scheduled") return;
   CheckBoundaries("controller.schedule_slip_speeds_rad_s", params.schedule_slip_speeds_rad_s);
   const std::vector<double>& d = params.schedule_stiffnesses_Pa_s_m3;
   CheckBoundaries("controller.schedule_stiffnesses_Pa_s_m3", d);
   if (d.front() < params.stiffness_min_Pa_s_m3 || d.back() > params.stiffness_max_Pa_s_m3) {
-    Refuse("controller.schedule_stiffnesses_Pa_s_m3",
-           "boundaries " + Text(d.front()) + " .. " + Text(d.back()) +
-               " must lie within controller.stiffness_min_Pa_s_m3 = " +
-               Text(params.stiffness_min_Pa_s_m3) +
-               " .. controller.stiffness_max_Pa_s_m3 = " + Text(params.stiffness_max_Pa_s_m3));
+    RefuseKey(
+        "controller.schedule_stiffnesses_Pa_s_m3",
+        "boundaries " + NumberText(d.front()) + " .. " + NumberText(d.back()) +
+            " must lie within controller.stiffness_min_Pa_s_m3 = " +
+            NumberText(params.stiffness_min_Pa_s_m3) +
+            " .. controller.stiffness_max_Pa_s_m3 = " + NumberText(params.stiffness_max_Pa_s_m3));
   }
   if (!(2.0 * params.design_zeta * params.design_d > 1.0)) {
-    Refuse("controller.design_d",
-           "design_zeta * design_d = " + Text(params.design_zeta * params.design_d) +
-               " must be > 0.5 (else K = (2*zeta*d - 1)/(k*omega) <= 0)");
+    RefuseKey("controller.design_d",
+              "design_zeta * design_d = " + NumberText(params.design_zeta * params.design_d) +
+                  " must be > 0.5 (else K = (2*zeta*d - 1)/(k*omega) <= 0)");
   }
 }
 

@@ -14,18 +14,6 @@
 namespace awdsim {
 namespace {
 
-[[noreturn]] void Refuse(const std::string& key, const std::string& problem) {
-  InputLocation where;
-  where.key = key;
-  throw InputError(where, problem);
-}
-
-std::string Text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // the message a plugin wrote, or a stand-in when it wrote none (or no NUL within the buffer)
 std::string Message(const std::array<char, AWDSIM_CONTROLLER_ERROR_SIZE>& error) {
   const std::size_t n = strnlen(error.data(), error.size());
@@ -91,19 +79,19 @@ PluginController::PluginController(const awdsim_controller_plugin* table,
                                    const ControllerParams& params, const PluginParameters& given)
     : table_(table), library_(std::move(library)), origin_(std::move(origin)) {
   const std::string key = "controller.library";
-  if (table_ == nullptr) Refuse(key, origin_ + ": the plugin's table is NULL");
+  if (table_ == nullptr) RefuseKey(key, origin_ + ": the plugin's table is NULL");
   // the version is the one field every ABI version keeps in place: check it before any other
   if (table_->abi_version != AWDSIM_CONTROLLER_ABI_VERSION) {
-    Refuse(key, origin_ + ": plugin ABI version " + std::to_string(table_->abi_version) +
-                    ", this awdsim speaks version " +
-                    std::to_string(AWDSIM_CONTROLLER_ABI_VERSION) +
-                    " (rebuild the plugin against controllers/awdsim_controller_abi.h)");
+    RefuseKey(key, origin_ + ": plugin ABI version " + std::to_string(table_->abi_version) +
+                       ", this awdsim speaks version " +
+                       std::to_string(AWDSIM_CONTROLLER_ABI_VERSION) +
+                       " (rebuild the plugin against controllers/awdsim_controller_abi.h)");
   }
   if (table_->name == nullptr || table_->create == nullptr || table_->reset == nullptr ||
       table_->step == nullptr || table_->destroy == nullptr) {
-    Refuse(key, origin_ +
-                    ": the plugin's table lacks its name or one of create, reset, step, "
-                    "destroy (NULL)");
+    RefuseKey(key, origin_ +
+                       ": the plugin's table lacks its name or one of create, reset, step, "
+                       "destroy (NULL)");
   }
   name_ = table_->name;
   const std::string label = "plugin '" + name_ + "' (" + origin_ + ")";
@@ -116,8 +104,8 @@ PluginController::PluginController(const awdsim_controller_plugin* table,
         known = known || given_name == p->name;
     }
     if (!known) {
-      Refuse("controller.parameters." + given_name,
-             "unknown parameter of " + label + "; it takes: " + ParameterList(*table_));
+      RefuseKey("controller.parameters." + given_name,
+                "unknown parameter of " + label + "; it takes: " + ParameterList(*table_));
     }
   }
   // every table parameter gets a value, given or default, in the table's order
@@ -126,9 +114,9 @@ PluginController::PluginController(const awdsim_controller_plugin* table,
       const auto it = std::find_if(given.begin(), given.end(),
                                    [&](const auto& g) { return g.first == p->name; });
       if (it == given.end() && p->has_default == 0) {
-        Refuse(std::string("controller.parameters.") + p->name,
-               "required parameter of " + label + " is missing" +
-                   (p->description != nullptr ? std::string(" (") + p->description + ")" : ""));
+        RefuseKey(std::string("controller.parameters.") + p->name,
+                  "required parameter of " + label + " is missing" +
+                      (p->description != nullptr ? std::string(" (") + p->description + ")" : ""));
       }
       resolved_.emplace_back(p->name, it != given.end() ? it->second : p->default_value);
     }
@@ -157,11 +145,11 @@ PluginController::PluginController(const awdsim_controller_plugin* table,
   try {
     instance_ = table_->create(&config, error_.data(), error_.size());
   } catch (...) {
-    Refuse("controller.parameters",
-           label + ": create threw a C++ exception across the C ABI (a plugin must catch)");
+    RefuseKey("controller.parameters",
+              label + ": create threw a C++ exception across the C ABI (a plugin must catch)");
   }
   if (instance_ == nullptr) {
-    Refuse("controller.parameters", label + " refused its parameters: " + Message(error_));
+    RefuseKey("controller.parameters", label + " refused its parameters: " + Message(error_));
   }
   fault_.reserve(512);
   out_ = InitialCommand();
@@ -207,12 +195,12 @@ ValveCommand PluginController::Step(const EcuInputs& in) {
     return SafeCommand();
   }
   if (!std::isfinite(out_.stiffness_cmd_Pa_s_m3)) {
-    Fault("step returned stiffness_cmd_Pa_s_m3 = " + Text(out_.stiffness_cmd_Pa_s_m3) +
+    Fault("step returned stiffness_cmd_Pa_s_m3 = " + NumberText(out_.stiffness_cmd_Pa_s_m3) +
           " (must be finite)");
     return SafeCommand();
   }
   if (std::isinf(out_.pressure_setpoint_Pa)) {
-    Fault("step returned pressure_setpoint_Pa = " + Text(out_.pressure_setpoint_Pa) +
+    Fault("step returned pressure_setpoint_Pa = " + NumberText(out_.pressure_setpoint_Pa) +
           " (must be finite, or NaN for none)");
     return SafeCommand();
   }
@@ -229,26 +217,27 @@ std::unique_ptr<PluginController> LoadPluginController(const std::string& librar
                                                        const PluginParameters& given) {
   const std::string key = "controller.library";
   if (library.empty())
-    Refuse(key,
-           "required key is missing (needed because controller.type is "
-           "'plugin'); expected the path of a shared library (.so)");
+    RefuseKey(key,
+              "required key is missing (needed because controller.type is "
+              "'plugin'); expected the path of a shared library (.so)");
   std::error_code ec;
-  if (!std::filesystem::exists(library, ec)) Refuse(key, library + ": no such file");
-  if (!std::filesystem::is_regular_file(library, ec)) Refuse(key, library + ": not a regular file");
+  if (!std::filesystem::exists(library, ec)) RefuseKey(key, library + ": no such file");
+  if (!std::filesystem::is_regular_file(library, ec))
+    RefuseKey(key, library + ": not a regular file");
   // RTLD_LOCAL: the plugin's symbols stay its own, two plugins may define the same names
   void* handle = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = ::dlerror();
-    Refuse(key, library + ": cannot be loaded as a shared library: " +
-                    (why != nullptr ? why : "unknown dlopen error"));
+    RefuseKey(key, library + ": cannot be loaded as a shared library: " +
+                       (why != nullptr ? why : "unknown dlopen error"));
   }
   std::shared_ptr<void> owner(handle, [](void* h) { ::dlclose(h); });
   ::dlerror();  // clear, so that a NULL from dlsym can be told from an error
   void* symbol = ::dlsym(handle, AWDSIM_CONTROLLER_PLUGIN_SYMBOL);
   if (symbol == nullptr) {
-    Refuse(key, library + ": has no symbol '" AWDSIM_CONTROLLER_PLUGIN_SYMBOL
-                          "' (is it an awdsim controller plugin? the entry must be extern \"C\" "
-                          "and exported)");
+    RefuseKey(key, library + ": has no symbol '" AWDSIM_CONTROLLER_PLUGIN_SYMBOL
+                             "' (is it an awdsim controller plugin? the entry must be extern \"C\" "
+                             "and exported)");
   }
   awdsim_controller_plugin_fn entry = nullptr;
   static_assert(sizeof entry == sizeof symbol);
@@ -257,11 +246,11 @@ std::unique_ptr<PluginController> LoadPluginController(const std::string& librar
   try {
     table = entry();
   } catch (...) {
-    Refuse(key, library + ": " AWDSIM_CONTROLLER_PLUGIN_SYMBOL
-                          "() threw a C++ exception across the C ABI");
+    RefuseKey(key, library + ": " AWDSIM_CONTROLLER_PLUGIN_SYMBOL
+                             "() threw a C++ exception across the C ABI");
   }
   if (table == nullptr)
-    Refuse(key, library + ": " AWDSIM_CONTROLLER_PLUGIN_SYMBOL "() returned NULL");
+    RefuseKey(key, library + ": " AWDSIM_CONTROLLER_PLUGIN_SYMBOL "() returned NULL");
   return std::make_unique<PluginController>(table, std::move(owner), library, params, given);
 }
 

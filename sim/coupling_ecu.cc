@@ -10,12 +10,6 @@ namespace {
 
 long Ratio(double period_s, double step_s) { return std::lround(period_s / step_s); }
 
-std::string Text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // the scenario's controller. A plugin's or an FMU's refusal is found after the scenario was
 // read and names only the key (a plugin) or the key and the .fmu (an FMU): it is moved to where
 // the scenario gives that key (file, line, column), the .fmu kept in the message. A refusal
@@ -74,8 +68,8 @@ void CouplingEcu::Reset(double pressure_Pa) {
 void CouplingEcu::HandleControllerFault(double time_s) {
   std::string message(controller_->fault_message());
   if (message.empty() && !std::isfinite(command_.stiffness_cmd_Pa_s_m3)) {
-    message =
-        "stiffness_cmd_Pa_s_m3 = " + Text(command_.stiffness_cmd_Pa_s_m3) + " (must be finite)";
+    message = "stiffness_cmd_Pa_s_m3 = " + NumberText(command_.stiffness_cmd_Pa_s_m3) +
+              " (must be finite)";
   }
   if (message.empty()) return;
   controller_faulted_ = true;
@@ -83,7 +77,8 @@ void CouplingEcu::HandleControllerFault(double time_s) {
   valve_.Command(command_.stiffness_cmd_Pa_s_m3, oil_temperature_degC_, false);
   events_.push_back(RunEvent{time_s, controller_name_, message});
   if (stop_on_fault_) {
-    throw SimulationError(controller_name_ + " fault at t = " + Text(time_s) + " s: " + message +
+    throw SimulationError(controller_name_ + " fault at t = " + NumberText(time_s) +
+                          " s: " + message +
                           "; the valve was driven to its safe state (unpowered, needle fully "
                           "open) and the run stopped (controller.on_fault: stop; 'continue' "
                           "finishes the run with the valve held open)");

@@ -88,12 +88,6 @@ std::string Join(const std::vector<std::string>& names) {
   return out.empty() ? "(none)" : out;
 }
 
-std::string Text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 const char* StatusName(fmi2Status s) {
   switch (s) {
     case fmi2OK:
@@ -323,7 +317,7 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
                       "; its parameters: " + Join(params));
     }
     if (!std::isfinite(value)) {
-      fmu::Refuse(fmu_path_, key, "value " + Text(value) + " is not finite");
+      fmu::Refuse(fmu_path_, key, "value " + NumberText(value) + " is not finite");
     }
     switch (v->type) {
       case VariableType::kReal:
@@ -334,7 +328,7 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
         if (value != std::floor(value) ||
             std::fabs(value) > std::numeric_limits<fmi2Integer>::max()) {
           fmu::Refuse(fmu_path_, key,
-                      "FMU parameter '" + name + "' is an Integer; " + Text(value) +
+                      "FMU parameter '" + name + "' is an Integer; " + NumberText(value) +
                           " is not an integer in range");
         }
         int_par_.vrs.push_back(v->value_reference);
@@ -342,8 +336,9 @@ void FmuController::PrepareParameters(const fmu::ModelDescription& md,
         break;
       case VariableType::kBoolean:
         if (value != 0.0 && value != 1.0) {
-          fmu::Refuse(fmu_path_, key,
-                      "FMU parameter '" + name + "' is a Boolean; give 0 or 1, not " + Text(value));
+          fmu::Refuse(
+              fmu_path_, key,
+              "FMU parameter '" + name + "' is a Boolean; give 0 or 1, not " + NumberText(value));
         }
         bool_par_.vrs.push_back(v->value_reference);
         bool_par_.values.push_back(value != 0.0 ? fmi2True : fmi2False);
@@ -457,9 +452,9 @@ ValveCommand FmuController::StepOrThrow(const EcuInputs& in) {
     const int s = real_out_.bindings[i].signal;
     out[s] = real_out_.values[i];
     if (!std::isfinite(out[s])) {
-      throw FmuFault(fmu_path_ + ": at t = " + Text(t) + " s the FMU output '" +
+      throw FmuFault(fmu_path_ + ": at t = " + NumberText(t) + " s the FMU output '" +
                      output_variable_[s] + "' (ECU " + FmuOutputSignalNames()[s] + ") is " +
-                     Text(out[s]));
+                     NumberText(out[s]));
     }
   }
   for (std::size_t i = 0; i < int_out_.bindings.size(); ++i) {
@@ -488,7 +483,7 @@ void FmuController::Check(fmi2Status status, const char* function, double time_s
   if (status == fmi2Error) failed_ = true;
   if (status == fmi2Fatal) fatal_ = failed_ = true;
   std::string message = fmu_path_ + ": " + function + " returned " + StatusName(status) +
-                        " at t = " + Text(time_s) + " s";
+                        " at t = " + NumberText(time_s) + " s";
   if (last_message_[0] != '\0') message += "; the FMU said: " + std::string(last_message_);
   throw FmuFault(message);
 }
