@@ -27,6 +27,10 @@ inline std::string ReadFile(const std::filesystem::path& p) {
   return ss.str();
 }
 
+inline void WriteFile(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 /// An empty folder <tmp>/awdsim_<suite>_<name>_<pid> (the pid keeps concurrent test runs of
 /// two build folders apart).
 inline std::filesystem::path TempDir(const std::string& suite, const std::string& name) {

@@ -27,10 +27,7 @@ using awdsim::test::Awdsim;
 using awdsim::test::ReadFile;
 using awdsim::test::Shell;
 using awdsim::test::Src;
-
-void WriteFile(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+using awdsim::test::WriteFile;
 
 // a fresh folder for one test, removed with its content at the end of the test
 struct ScratchDir {

@@ -28,11 +28,8 @@ using awdsim::test::Awdsim;
 using awdsim::test::ReadFile;
 using awdsim::test::Shell;
 using awdsim::test::Src;
+using awdsim::test::WriteFile;
 fs::path TempDir(const std::string& name) { return awdsim::test::TempDir("plugin_cli_test", name); }
-
-void Write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 // scenarios/bench/pi_10rpm.yaml with its PI replaced by the plugin `library` given the same
 // gains through controller.parameters (everything else, the set-point schedule included, kept)
@@ -64,7 +61,7 @@ TEST(PluginCli, BuiltinAndPluginPiGiveByteIdenticalTimeseries) {
   for (const std::string library : {AWDSIM_PLUGIN_BUILTIN_PI, AWDSIM_PLUGIN_PI}) {
     SCOPED_TRACE(library);
     const fs::path scenario = dir / "pi_plugin.yaml";
-    Write(scenario, PiScenarioAsPlugin(library));
+    WriteFile(scenario, PiScenarioAsPlugin(library));
     const fs::path out = dir / "plugin";
     fs::remove_all(out);
     const Result r = Awdsim("run " + scenario.string() + " --out " + out.string());
@@ -95,7 +92,7 @@ struct LoadFault {
 TEST(PluginCli, PluginsThatCannotBeLoadedAreBadInput) {
   const fs::path dir = TempDir("load");
   const fs::path not_elf = dir / "not_a_plugin.so";
-  Write(not_elf, "not an ELF file\n");
+  WriteFile(not_elf, "not an ELF file\n");
   const std::vector<LoadFault> faults = {
       {(dir / "missing.so").string(), "", "controller.library", "missing.so", 8},
       {not_elf.string(), "", "controller.library", "cannot be loaded as a shared library", 8},
@@ -115,7 +112,7 @@ TEST(PluginCli, PluginsThatCannotBeLoadedAreBadInput) {
   for (const LoadFault& f : faults) {
     SCOPED_TRACE(f.library + " " + f.extra);
     const fs::path scenario = dir / "fault.yaml";
-    Write(scenario, FaultScenario(f.library, f.extra));
+    WriteFile(scenario, FaultScenario(f.library, f.extra));
     const fs::path out = dir / "run";
     const Result r = Awdsim("run " + scenario.string() + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -152,7 +149,7 @@ TEST(PluginCli, FaultDuringARunStopsItWithExitOneAndWritesNothing) {
   for (const RunFault& f : RunFaults()) {
     SCOPED_TRACE(f.library);
     const fs::path scenario = dir / "fault.yaml";
-    Write(scenario, FaultScenario(f.library));  // on_fault: stop is the default
+    WriteFile(scenario, FaultScenario(f.library));  // on_fault: stop is the default
     const fs::path out = dir / "run";
     const Result r = Awdsim("run " + scenario.string() + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -191,7 +188,7 @@ TEST(PluginCli, OnFaultContinueFinishesWithTheValveHeldOpen) {
   for (const RunFault& f : RunFaults()) {
     SCOPED_TRACE(f.library);
     const fs::path scenario = dir / "fault.yaml";
-    Write(scenario, FaultScenario(f.library, "  on_fault: continue\n"));
+    WriteFile(scenario, FaultScenario(f.library, "  on_fault: continue\n"));
     const fs::path out = dir / "run";
     fs::remove_all(out);
     const Result r = Awdsim("run " + scenario.string() + " --out " + out.string());
@@ -226,7 +223,7 @@ TEST(PluginCli, OnFaultContinueFinishesWithTheValveHeldOpen) {
 TEST(PluginCli, HealthyPluginRunLogsNoEvents) {
   const fs::path dir = TempDir("healthy");
   const fs::path scenario = dir / "healthy.yaml";
-  Write(scenario, FaultScenario(AWDSIM_PLUGIN_FAULT_HEALTHY));
+  WriteFile(scenario, FaultScenario(AWDSIM_PLUGIN_FAULT_HEALTHY));
   const Result r = Awdsim("run " + scenario.string() + " --out " + (dir / "run").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(ReadFile(dir / "run" / "events.csv"), "time_s,source,message\n");

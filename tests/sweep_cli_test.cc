@@ -34,12 +34,8 @@ using awdsim::test::Awdsim;
 using awdsim::test::ReadFile;
 using awdsim::test::Shell;
 using awdsim::test::Src;
+using awdsim::test::WriteFile;
 fs::path TempDir(const std::string& name) { return awdsim::test::TempDir("sweep_test", name); }
-
-void WriteFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
 
 std::size_t Lines(const fs::path& p) {
   const std::string text = ReadFile(p);
