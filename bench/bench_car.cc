@@ -446,7 +446,7 @@ class CarLoop {
       const bool reinit =
           k > 0 && (scheduled_ != scheduled_before || inputs_.brake_torque_Nm[0] != brake_before ||
                     (inputs_.valve_stiffness_Pa_s_m3 != stiffness_before &&
-                     dp.coupling_type == awdsim::CouplingType::kHaldex));
+                     driveline_.ReadsValveStiffness()));
       if (times) lap(times->ecu_s);
       if (reinit) solver_->Reinit(t);
       if (k == steps_total_) break;

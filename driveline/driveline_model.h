@@ -225,6 +225,10 @@ class DrivelineModel final : public OdeSystem {
   /// Engine torque T_e [Nm] at speed ω_e and throttle u, incl. drag and rev limiter.
   double EngineTorque_Nm(double engine_speed_rad_s, double throttle) const;
 
+  /// True if the equations read DrivelineInputs::valve_stiffness_Pa_s_m3 (`haldex`): only then
+  /// is a jump of it a discontinuity the integrator must be restarted at.
+  bool ReadsValveStiffness() const { return haldex_; }
+
   const DrivelineParams& params() const { return params_; }
 
  private:

@@ -327,8 +327,8 @@ void CarSimulation::Run() {
     // and do not: they apply from t on (with solver.stop_at_macro_steps exactly; without it
     // CVODE may already have stepped past t on their extrapolation, which they now correct).
     // Only the haldex coupling's equations read the valve: the other types ignore its steps.
-    const bool valve_jump = inputs_.valve_stiffness_Pa_s_m3 != stiffness_before &&
-                            scenario_.driveline.coupling_type == CouplingType::kHaldex;
+    const bool valve_jump =
+        inputs_.valve_stiffness_Pa_s_m3 != stiffness_before && driveline_.ReadsValveStiffness();
     if (k > 0 && (scheduled_throttle_ != scheduled_before ||
                   inputs_.brake_torque_Nm[0] != brake_before || valve_jump))
       solver_->Reinit(t);
