@@ -220,7 +220,7 @@ TEST(Car, NeedleStepsRestartOnlyTheHaldexCoupling) {
 // solver both factorise with partial pivoting; their solutions differ by rounding, which can move
 // CVODE's step choices (measured: 3139 against 3143 steps in this 3 s launch). The metrics agree
 // within the regression suite's 1e-4 relative, the build-up time within 0.1 ms.
-TEST(Car, OwnDenseLuAgreesWithSundialsDense) {
+TEST(Car, DefaultLinearSolverAgreesWithSundialsDense) {
   const CarRun own = RunCar("launch_gravel_2nd_30kmh.yaml", {"duration_s=3"});
   const CarRun ref = RunCar("launch_gravel_2nd_30kmh.yaml",
                             {"duration_s=3", "solver.linear_solver=sundials_dense"});
@@ -230,7 +230,7 @@ TEST(Car, OwnDenseLuAgreesWithSundialsDense) {
   EXPECT_TRUE(close(own.metrics.peak_front_slip_ratio, ref.metrics.peak_front_slip_ratio));
   EXPECT_NEAR(own.metrics.rear_torque_build_up_time_s, ref.metrics.rear_torque_build_up_time_s,
               1e-4);
-  std::printf("CVODE steps: own LU %ld, SUNDIALS dense %ld; setups %ld / %ld\n", own.cvode.steps,
+  std::printf("CVODE steps: default %ld, SUNDIALS dense %ld; setups %ld / %ld\n", own.cvode.steps,
               ref.cvode.steps, own.cvode.linear_solver_setups, ref.cvode.linear_solver_setups);
   EXPECT_GT(own.cvode.linear_solver_setups, 0);
 }

@@ -1,9 +1,10 @@
 // CvodeSolver's stepping allocates nothing through operator new once it is built (CONVENTIONS:
 // "the stepping loop allocates nothing; a test can count that"): the right-hand-side and
 // Jacobian callbacks, AdvanceTo, Reinit, and the linear solver's setup and solve, with either
-// linear solver. (CVODE itself allocates with malloc, at construction only; that is not counted
-// here.) The count comes from common/test/allocation_counter.h, which replaces operator new for
-// this test binary.
+// linear solver. Only operator new is counted (common/test/allocation_counter.h replaces it for
+// this test binary): CVODE's own malloc calls and Eigen's heap storage (std::malloc) are not
+// seen, so for the default linear solver this rests on Eigen's documented behaviour that
+// PartialPivLU::compute and solve into storage of the same size do not reallocate.
 
 #include <gtest/gtest.h>
 
