@@ -6,7 +6,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cassert>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include "common/input_error.h"
@@ -14,6 +16,9 @@
 
 namespace awdsim {
 namespace {
+
+// CVODE's error-test failures allowed in one step (its default is 7; header)
+constexpr int kMaxErrorTestFailures = 10;
 
 Eigen::Map<Eigen::VectorXd> AsEigen(N_Vector v) {
   return {N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v))};
@@ -54,6 +59,8 @@ CvodeSolver::CvodeSolver(OdeSystem* system, double t0_s, const Eigen::VectorXd& 
   if (options.max_step_s > 0.0)
     Check(CVodeSetMaxStep(cvode_, options.max_step_s), "CVodeSetMaxStep");
   Check(CVodeSetMaxOrd(cvode_, options.max_order), "CVodeSetMaxOrd");
+  // an input jump at a stop time takes CVODE up to 8 failed error tests to absorb (header)
+  Check(CVodeSetMaxErrTestFails(cvode_, kMaxErrorTestFailures), "CVodeSetMaxErrTestFails");
   // kept across CVodeReInit, so every restart starts with this step
   if (options.initial_step_s > 0.0)
     Check(CVodeSetInitStep(cvode_, options.initial_step_s), "CVodeSetInitStep");
@@ -87,6 +94,7 @@ void CvodeSolver::Reinit(double t_s) {
   t_s_ = t_s;
   Check(CVodeReInit(cvode_, t_s, y_), "CVodeReInit");
   ++reinits_;
+  ClearStop();
 }
 
 void CvodeSolver::AdvanceTo(double t_out_s) { AdvanceTo(t_out_s, t_out_s); }
@@ -97,6 +105,41 @@ void CvodeSolver::AdvanceTo(double t_out_s, double t_stop_s) {
   double t_reached = t_s_;
   Check(CVode(cvode_, t_out_s, y_, &t_reached, CV_NORMAL), "CVode");
   t_s_ = t_out_s;
+}
+
+bool CvodeSolver::StopAt(double t_stop_s) {
+  if (stop_at_outputs_) return false;
+  if (stop_set_ && t_stop_s == stop_s_) return true;
+  double t_internal = 0.0;
+  Check(CVodeGetCurrentTime(cvode_, &t_internal), "CVodeGetCurrentTime");
+  if (t_internal > t_stop_s) {
+    // already beyond it: a jump there will need a Reinit
+    ClearStop();
+    return false;
+  }
+  Check(CVodeSetStopTime(cvode_, t_stop_s), "CVodeSetStopTime");
+  stop_set_ = true;
+  stop_s_ = t_stop_s;
+  return true;
+}
+
+void CvodeSolver::ClearStop() {
+  if (stop_at_outputs_ || !stop_set_) return;
+  // SUNDIALS 6.4 has no CVodeClearStopTime: a stop time beyond every run's end is none
+  Check(CVodeSetStopTime(cvode_, std::numeric_limits<double>::max()), "CVodeSetStopTime");
+  stop_set_ = false;
+}
+
+bool CvodeSolver::InternalTimeIs(double t_s) const {
+  double t_internal = 0.0;
+  double h_last = 0.0;
+  if (CVodeGetCurrentTime(cvode_, &t_internal) != CV_SUCCESS ||
+      CVodeGetLastStep(cvode_, &h_last) != CV_SUCCESS)
+    return false;
+  // CVODE's own test for having reached a stop time: 100 rounding units of |t| + |h|
+  const double round_off =
+      100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_s) + std::abs(h_last));
+  return std::abs(t_internal - t_s) <= round_off;
 }
 
 Eigen::Map<const Eigen::VectorXd> CvodeSolver::state() const {

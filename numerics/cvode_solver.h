@@ -9,13 +9,22 @@
 /// Output is macro-step based, internal steps are not: AdvanceTo(t_out) returns the state at
 /// t_out interpolated from CVODE's own steps, which may run past t_out while the inputs stay
 /// the same (so a settled pressure costs one cheap interpolation per macro step, not one
-/// integrator step). The contract is therefore: the right-hand side may change only where the
-/// caller calls Reinit(t) — at a jump of an input (a new valve stiffness), with the state
-/// interpolated at t. CVODE's history assumes a smooth right-hand side (TOOLCHAIN.md: a jump
-/// inside a running integration fails with -3), and a restart also discards the steps it had
-/// taken beyond t with the old inputs. By default no stop time is set; with stop_at_outputs one
-/// is set before every call (so one set before a CVodeReInit can never be left over, the trap
-/// of TOOLCHAIN.md, -22).
+/// integrator step). The contract is therefore: the right-hand side may change at t only
+///  - where the caller calls Reinit(t), with the state interpolated at t (a jump nobody saw
+///    coming: the restart also discards the steps CVODE had taken beyond t on the old inputs),
+///  - or where CVODE's last step ended at t (InternalTimeIs(t)), because the caller had told
+///    it with StopAt(t) that an input may jump there. CVODE then goes on from its own step
+///    end: its error test sees the kink in the solution's slope, shortens the step and lowers
+///    the order until the step is accurate, at order 1 reloading the slope from the new
+///    right-hand side. From order 5 that takes 3 step cuts, 4 order reductions and the reload,
+///    8 failed tests in a row, one more than CVODE's default limit of 7 (which then fails with
+///    -3, TOOLCHAIN.md): the limit is 10 here. Measured on a closed-form staircase
+///    (test/cvode_solver_test.cc), the global error is at most 1.9× a restart's at rtol 1e-6;
+///    at rtol 1e-8 it is ~150 rtol against a restart's ~12 (the kink costs more than the
+///    tolerance there). Where accuracy far below 1e-6 matters, restart instead.
+/// A stop time survives CVodeReInit and would fail every later call if it were already reached
+/// (TOOLCHAIN.md, -22): Reinit clears it. With stop_at_outputs a stop time is set before every
+/// call instead, and StopAt is not needed.
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
@@ -95,6 +104,17 @@ class CvodeSolver {
   /// with stop_at_outputs the stop time is t_stop_s, not t_out_s, so CVODE takes the same
   /// internal steps as a single AdvanceTo(t_stop_s) would.
   void AdvanceTo(double t_out_s, double t_stop_s);
+  /// CVODE steps no further than t_stop_s until the next StopAt, ClearStop or Reinit, so that
+  /// an input may jump at t_stop_s without a restart. False, and no stop set, if CVODE has
+  /// already stepped beyond t_stop_s (a jump there needs a Reinit) or with stop_at_outputs
+  /// (which stops at every output anyway).
+  bool StopAt(double t_stop_s);
+  /// No stop time: CVODE may step past the output times again.
+  void ClearStop();
+  /// CVODE's last internal step ended at t_s, to round-off (a step that would pass a stop time
+  /// ends 4 rounding units of its length short of it), so it has not gone beyond t_s on the
+  /// inputs held until then, and they may change from t_s on without a Reinit.
+  bool InternalTimeIs(double t_s) const;
 
   /// Current state (valid until the next call), and its time.
   Eigen::Map<const Eigen::VectorXd> state() const;
@@ -122,6 +142,8 @@ class CvodeSolver {
   SUNLinearSolver linear_solver_{nullptr};
   void* cvode_{nullptr};
   bool stop_at_outputs_{false};
+  bool stop_set_{false};  // a StopAt in force
+  double stop_s_{0.0};    // its time
   mutable std::string last_message_;
 };
 
