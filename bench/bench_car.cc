@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -29,14 +30,12 @@
 
 #include <Eigen/Core>
 
-#include "controllers/controller.h"
-#include "coupling/pressure_sensor_chain.h"
-#include "coupling/valve_actuator.h"
 #include "driveline/driveline_model.h"
 #include "numerics/cvode_dense_lu.h"
 #include "numerics/cvode_solver.h"
 #include "scenarios/scenario_loader.h"
 #include "sim/car_simulation.h"
+#include "sim/coupling_ecu.h"
 #include "tyres/magic_formula_tyre.h"
 #include "tyres/tir_file.h"
 #include "vehicle/chassis.h"
@@ -313,6 +312,7 @@ double ResistanceForce_N(const awdsim::VehicleParams& v, double speed_m_s) {
 struct ReplayStep {
   awdsim::DrivelineInputs inputs;  // as set before AdvanceTo
   bool reinit{false};
+  double stop_s{0.0};  // the stop time set before AdvanceTo (0: none)
 };
 
 using Clock = std::chrono::steady_clock;
@@ -337,22 +337,15 @@ class CarLoop {
         road_(MakeRoad(s)),
         chassis_(s.vehicle, s.step_s),
         driveline_(s.driveline, s.coupling, front_, rear_),
-        valve_(s.coupling),
-        sensor_(s.coupling),
-        controller_(awdsim::MakeController(s.controller)) {
+        ecu_(awdsim::WithEcuKnowledge(s)) {
     if (!std::isnan(s.driver.circle_radius_m)) throw std::runtime_error("CarLoop: no circles");
     const double h = s.step_s;
     steps_total_ = std::lround(s.duration_s / h);
-    adc_every_ = std::lround(s.coupling.adc_period_s / h);
-    controller_every_ = std::lround(s.controller.sample_time_s / h);
-    stepper_every_ = std::lround(s.coupling.stepper_step_period_s / h);
     const double v0 = s.driver.initial_speed_m_s;
     chassis_.SetInitialState(0.0, 0.0, 0.0, v0);
     chassis_.SetSteeringWheelAngle(Steer(0.0));
-    valve_.Reset();
-    controller_->Reset();
     SetGround(inputs_);
-    inputs_.valve_stiffness_Pa_s_m3 = valve_.Stiffness_Pa_s_m3(s.coupling.oil_temperature_degC);
+    inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();  // needle open
     const awdsim::DrivelineSteadyState steady =
         driveline_.SolveSteadyState(inputs_, ResistanceForce_N(s.vehicle, v0));
     cruise_ = steady.throttle;
@@ -367,7 +360,7 @@ class CarLoop {
     options.stop_at_outputs = s.solver.stop_at_macro_steps;
     options.max_order = s.solver.max_order;
     solver_ = std::make_unique<awdsim::CvodeSolver>(&driveline_, 0.0, steady.state, options);
-    sensor_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
+    ecu_.Reset(driveline_.Evaluate(solver_->state()).pressure_Pa);
     initial_state_ = steady.state;
     options_ = options;
     // only the run is counted, not the steady-state search
@@ -379,7 +372,6 @@ class CarLoop {
   template <bool kTimed>
   void Run(StageTimes* times, std::vector<ReplayStep>* replay) {
     const double h = s_.step_s;
-    const awdsim::CouplingParams& cp = s_.coupling;
     const awdsim::DrivelineParams& dp = s_.driveline;
     const awdsim::Schedule& brakes = s_.driver.brake_torque_schedule;
     Clock::time_point mark;
@@ -418,42 +410,40 @@ class CarLoop {
       const awdsim::DrivelineOutputs out0 = driveline_.EvaluateWithoutTyres(solver_->state());
       if (times) lap(times->evaluate_s);
 
-      if (k % adc_every_ == 0) sensor_.Sample(out0.pressure_Pa);
-      if (k % controller_every_ == 0) {
-        awdsim::EcuInputs in;
-        in.time_s = t;
-        in.pressure_measured_Pa = sensor_.Measured_Pa();
-        in.slip_speed_rad_s =
-            dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
-            dp.RearFinalDriveRatio() * 0.5 *
-                (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
-        in.oil_temperature_degC = cp.oil_temperature_degC;
-        in.stepper_position_steps = valve_.stepper().PositionSteps();
-        in.vehicle_speed_m_s = chassis_.Speed_m_s();
-        in.engine_torque_Nm = out0.engine_torque_Nm;
-        in.accelerator = inputs_.throttle;
-        in.wheel_speed_rad_s = out0.wheel_speed_rad_s;
-        in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
-        in.abs_active = abs_active;
-        in.esp_active = esp_active;
-        const awdsim::ValveCommand command = controller_->Step(in);
-        valve_.Command(command.stiffness_cmd_Pa_s_m3, cp.oil_temperature_degC,
-                       command.valve_powered);
-      }
-      if (k % stepper_every_ == 0) valve_.Tick();
-      inputs_.valve_stiffness_Pa_s_m3 = valve_.Stiffness_Pa_s_m3(cp.oil_temperature_degC);
+      // the ECU without a CAN bus, as CarSimulation::EcuView
+      awdsim::EcuInputs in;
+      in.wheel_speed_rad_s = out0.wheel_speed_rad_s;
+      in.vehicle_speed_m_s = chassis_.Speed_m_s();
+      in.engine_torque_Nm = out0.engine_torque_Nm;
+      in.accelerator = inputs_.throttle;
+      in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
+      in.abs_active = abs_active;
+      in.esp_active = esp_active;
+      in.slip_speed_rad_s =
+          dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
+          dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
+      ecu_.Step(k, out0.pressure_Pa, in);
+      inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();
       driveline_.SetInputs(inputs_);
       const bool reinit =
           k > 0 && (scheduled_ != scheduled_before || inputs_.brake_torque_Nm[0] != brake_before ||
                     (inputs_.valve_stiffness_Pa_s_m3 != stiffness_before &&
-                     driveline_.ReadsValveStiffness()));
+                     driveline_.ReadsValveStiffness() && !solver_->InternalTimeIs(t)));
       if (times) lap(times->ecu_s);
       if (reinit) solver_->Reinit(t);
       if (k == steps_total_) break;
-      if (replay) replay->push_back({inputs_, reinit});
+      // CVODE stops at the moving needle's next step, as in CarSimulation::Run
+      const std::optional<long> next = ecu_.NextNeedleStep(k);
+      const double stop_s =
+          driveline_.ReadsValveStiffness() && next ? static_cast<double>(*next) * h : 0.0;
+      if (replay) replay->push_back({inputs_, reinit, stop_s});
 
       const double t_mid = (static_cast<double>(k) + 0.5) * h;
       const double t_end = static_cast<double>(k + 1) * h;
+      if (stop_s > 0.0)
+        solver_->StopAt(stop_s);
+      else
+        solver_->ClearStop();
       solver_->AdvanceTo(t_mid, t_end);
       if (times) lap(times->advance_s);
       const awdsim::DrivelineOutputs mid = driveline_.Evaluate(solver_->state(), t_mid);
@@ -502,14 +492,11 @@ class CarLoop {
   awdsim::Road road_;
   Chassis chassis_;
   awdsim::DrivelineModel driveline_;
-  awdsim::ValveActuator valve_;
-  awdsim::PressureSensorChain sensor_;
-  std::unique_ptr<awdsim::Controller> controller_;
+  awdsim::CouplingEcu ecu_;
   std::unique_ptr<awdsim::CvodeSolver> solver_;
   awdsim::CvodeOptions options_;
   Eigen::VectorXd initial_state_;
   long steps_total_{0};
-  long adc_every_{1}, controller_every_{1}, stepper_every_{1};
   double cruise_{0.0};
   double scheduled_{0.0};
   awdsim::DrivelineInputs inputs_;
@@ -750,6 +737,10 @@ void BM_CarLoopDrivelineReplay(benchmark::State& state) {
       model.SetInputs(replay[k].inputs);
       const awdsim::DrivelineOutputs out0 = model.EvaluateWithoutTyres(solver.state());
       if (replay[k].reinit) solver.Reinit(t);
+      if (replay[k].stop_s > 0.0)
+        solver.StopAt(replay[k].stop_s);
+      else
+        solver.ClearStop();
       const double t_mid = (static_cast<double>(k) + 0.5) * h;
       solver.AdvanceTo(t_mid, t + h);
       const awdsim::DrivelineOutputs mid = model.Evaluate(solver.state(), t_mid);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "can/dbc.h"
@@ -326,9 +327,11 @@ void CarSimulation::Run() {
     // chassis-held ground data and the path follower's corrections change a little every step
     // and do not: they apply from t on (with solver.stop_at_macro_steps exactly; without it
     // CVODE may already have stepped past t on their extrapolation, which they now correct).
+    // A needle step known in advance needs no restart: CVODE was told to stop there (below),
+    // its last step ends at t and the new stiffness applies from t on (CvodeSolver's contract).
     // Only the haldex coupling's equations read the valve: the other types ignore its steps.
-    const bool valve_jump =
-        inputs_.valve_stiffness_Pa_s_m3 != stiffness_before && driveline_.ReadsValveStiffness();
+    const bool valve_jump = inputs_.valve_stiffness_Pa_s_m3 != stiffness_before &&
+                            driveline_.ReadsValveStiffness() && !solver_->InternalTimeIs(t);
     if (k > 0 && (scheduled_throttle_ != scheduled_before ||
                   inputs_.brake_torque_Nm[0] != brake_before || valve_jump))
       solver_->Reinit(t);
@@ -342,6 +345,13 @@ void CarSimulation::Run() {
     // as the trapezoid of the forces at both ends, at half the tyre evaluations)
     const double t_mid = (static_cast<double>(k) + 0.5) * h;
     const double t_end = static_cast<double>(k + 1) * h;
+    // CVODE may step ahead of the macro step, but not past the moving needle's next step
+    if (driveline_.ReadsValveStiffness()) {
+      if (const std::optional<long> next = ecu_.NextNeedleStep(k))
+        solver_->StopAt(static_cast<double>(*next) * h);
+      else
+        solver_->ClearStop();
+    }
     solver_->AdvanceTo(t_mid, t_end);
     const DrivelineOutputs mid = driveline_.Evaluate(solver_->state(), t_mid);
     solver_->AdvanceTo(t_end);

@@ -14,6 +14,7 @@
 /// controller no longer called (continue).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,16 @@ class CouplingEcu {
   /// moves the needle. Allocates nothing (except to log a fault).
   /// Throws SimulationError on a controller fault unless controller.on_fault is continue.
   void Step(long k, double pressure_Pa, EcuInputs bus);
+
+  /// While the needle is short of its target after Step(k): the macro step of its next step
+  /// (the next stepper period), known in advance so that the integrator can stop there; none
+  /// while it rests. A new target moves the needle at the controller sample that sets it,
+  /// which nobody knows in advance.
+  std::optional<long> NextNeedleStep(long k) const {
+    const StepperMotor& stepper = valve_.stepper();
+    if (stepper.PositionSteps() == stepper.TargetSteps()) return std::nullopt;
+    return (k / stepper_every_ + 1) * stepper_every_;
+  }
 
   /// The valve's actual stiffness δ now, at the oil temperature.
   double ValveStiffness_Pa_s_m3() const;

@@ -24,6 +24,7 @@ struct CarRun {
   std::vector<std::vector<double>> wheel_speed, wheel_load;
   CarMetrics metrics;
   CvodeStats cvode;
+  long needle_travel_steps{0};
 };
 
 CarRun RunCar(const std::string& file, const std::vector<std::string>& overrides = {}) {
@@ -44,6 +45,7 @@ CarRun RunCar(const std::string& file, const std::vector<std::string>& overrides
   }
   r.metrics = ComputeCarMetrics(sim);
   r.cvode = sim.health().cvode;
+  r.needle_travel_steps = sim.health().needle_travel_steps;
   return r;
 }
 
@@ -202,17 +204,59 @@ TEST(Car, SteppingPastMacroStepsAgreesWithStoppingAtThem) {
   EXPECT_NEAR(a.rear_torque_build_up_time_s, b.rear_torque_build_up_time_s, 1e-4);
 }
 
-// The valve's needle steps restart CVODE only for the haldex coupling, whose pressure equation
-// reads the valve; the other types ignore it, so a launch restarts only at its throttle step
-// (the ECU runs and moves the needle all the same: the haldex run of the same launch restarts
-// at every needle step).
-TEST(Car, NeedleStepsRestartOnlyTheHaldexCoupling) {
-  const CarRun haldex = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=3"});
-  EXPECT_GT(haldex.cvode.reinits, 20);
+// A needle step restarts CVODE only where nobody knew it in advance, and only for the haldex
+// coupling, whose pressure equation reads the valve. While the needle walks toward its target
+// CVODE is told to stop at each next step (CvodeSolver::StopAt) and goes on from there without
+// a restart; the first step of a walk comes with the controller sample that set the target. In
+// the open-loop launch the needle walks once, starting at the throttle step (a restart anyway);
+// the scheduled PI sets new targets again and again. The other coupling types never restart
+// for the needle (the ECU runs and moves it all the same).
+TEST(Car, NeedleStepsRestartCvodeOnlyWhereNotKnownInAdvance) {
+  const CarRun open_loop = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=3"});
+  EXPECT_GT(open_loop.needle_travel_steps, 150);
+  EXPECT_EQ(open_loop.cvode.reinits, 1);  // the throttle step at launch_time_s
+  // a stepper period of two macro steps: CVODE stops every second one
+  const CarRun slow_stepper = RunCar("launch_tarmac_2nd_30kmh.yaml",
+                                     {"duration_s=3", "coupling.stepper_step_period_s=0.002"});
+  EXPECT_GT(slow_stepper.needle_travel_steps, 150);
+  EXPECT_EQ(slow_stepper.cvode.reinits, 1);
+  const CarRun pi = RunCar("launch_tarmac_2nd_30kmh_pi_scheduled.yaml", {"duration_s=3"});
+  std::printf("pi_scheduled: %ld needle steps, %ld restarts\n", pi.needle_travel_steps,
+              pi.cvode.reinits);
+  EXPECT_GT(pi.cvode.reinits, 5);
+  EXPECT_LT(pi.cvode.reinits, pi.needle_travel_steps / 2);
   for (const char* type : {"viscous", "locked", "open"}) {
     const CarRun r = RunCar("launch_tarmac_2nd_30kmh.yaml",
                             {"duration_s=3", std::string("driveline.coupling_type=") + type});
-    EXPECT_EQ(r.cvode.reinits, 1) << type;  // the throttle step at launch_time_s
+    EXPECT_EQ(r.cvode.reinits, 1) << type;
+  }
+}
+
+// Needle steps without a restart cost no accuracy in the car either: against a reference at
+// rtol 1e-9 that stops at every macro step (no needle step ever needs a restart there), the
+// default run's launch metrics were measured within 2.5e-4 relative (the existing control's
+// pressure peak; 1e-4 with a restart at every needle step, and its peak front slip 1.5e-4
+// then, 8e-5 now), the build-up time within 0.1 ms. Allowed: 5e-4, twice that; 1 ms for the
+// build-up time, one macro step. (Needle steps applied late, neither stopped at nor restarted,
+// move the existing control's pressure peak by 1.0e-3: measured, and caught here.)
+TEST(Car, NeedleStepsWithoutRestartsMatchATightReference) {
+  for (const char* file :
+       {"launch_tarmac_2nd_30kmh_existing.yaml", "launch_gravel_2nd_30kmh.yaml"}) {
+    const CarRun run = RunCar(file, {"duration_s=3"});
+    const CarRun ref = RunCar(file, {"duration_s=3", "solver.relative_tolerance=1e-9",
+                                     "solver.stop_at_macro_steps=true"});
+    const auto close = [](double a, double b) { return std::abs(a - b) <= 5e-4 * std::abs(b); };
+    const CarMetrics& a = run.metrics;
+    const CarMetrics& b = ref.metrics;
+    EXPECT_TRUE(close(a.pressure_peak_Pa, b.pressure_peak_Pa))
+        << file << ": " << a.pressure_peak_Pa << " vs " << b.pressure_peak_Pa;
+    EXPECT_TRUE(close(a.peak_front_slip_ratio, b.peak_front_slip_ratio))
+        << file << ": " << a.peak_front_slip_ratio << " vs " << b.peak_front_slip_ratio;
+    EXPECT_TRUE(close(a.rear_torque_share, b.rear_torque_share))
+        << file << ": " << a.rear_torque_share << " vs " << b.rear_torque_share;
+    EXPECT_TRUE(close(a.speed_gain_1s_m_s, b.speed_gain_1s_m_s))
+        << file << ": " << a.speed_gain_1s_m_s << " vs " << b.speed_gain_1s_m_s;
+    EXPECT_NEAR(a.rear_torque_build_up_time_s, b.rear_torque_build_up_time_s, 1e-3) << file;
   }
 }
 
