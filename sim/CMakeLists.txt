@@ -8,5 +8,6 @@ target_compile_definitions(awdsim_sim PRIVATE
   AWDSIM_DEFAULT_TYRE_FILE="${PROJECT_SOURCE_DIR}/tyres/data/TNO_car205_60R15.tir")
 
 if(AWDSIM_BUILD_TESTS)
-  awdsim_test(sim_unit_tests SOURCES test/metric_list_test.cc test/run_metrics_test.cc DEPS awdsim_sim)
+  awdsim_test(sim_unit_tests SOURCES test/metric_list_test.cc test/run_metrics_test.cc test/coupling_ecu_test.cc
+    DEPS awdsim_sim)
 endif()
