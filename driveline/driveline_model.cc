@@ -220,11 +220,13 @@ void DrivelineModel::Compute(const double* y, const DrivelineInputs& in, double 
     LoadTerms& load = load_terms_[static_cast<std::size_t>(i)];
     const double re_m = load.RollingRadius_m(tyre, g.fz_N);
     const double rl_m = g.loaded_radius_m > 0.0 ? g.loaded_radius_m : re_m;
-    // the transient lateral slip state is tan α' (tyres/transient_slip.h)
+    // the transient lateral slip state is tan α' (tyres/transient_slip.h): the tyre takes it
+    // as it is, the angle itself only for the outputs
     TyreInput tin;
     tin.fz_N = g.fz_N;
     tin.kappa = y[kSlipRatio + i];
-    tin.alpha_rad = std::atan(y[kSlipAngle + i]);
+    tin.tan_alpha = y[kSlipAngle + i];
+    if (out) tin.alpha_rad = std::atan(tin.tan_alpha);
     tin.vx_m_s = g.vx_m_s;
     tin.mu_road = g.mu_road;
     // the wheel spin needs F_x only; the chassis and the log take all three forces

@@ -60,8 +60,8 @@ MagicFormulaTyre::Eval MagicFormulaTyre::Prepare(const TyreInput& in) const {
   e.fz = in.fz_N;
   e.dfz = (in.fz_N - fz0_prime_N_) / fz0_prime_N_;
   e.gamma_star = mf52_ ? in.gamma_rad : std::sin(in.gamma_rad);
-  const double alpha_w = -in.alpha_rad;
-  e.alpha_star = std::tan(alpha_w);
+  // tan α_W = −tan α (tyre_model.h signs), the caller's if given
+  e.alpha_star = std::isnan(in.tan_alpha) ? std::tan(-in.alpha_rad) : -in.tan_alpha;
   // cos α_W = 1/sqrt(1 + tan² α_W) for |α_W| < π/2, one square root instead of a cosine
   e.cos_alpha = 1.0 / std::sqrt(1.0 + e.alpha_star * e.alpha_star);
   e.kappa = in.kappa;

@@ -10,7 +10,7 @@
 ///   σ_α·dα'/dt + V_r·α' = V_sy,  V_sy = −V_y          (lateral slip velocity)
 /// Steady state: κ' = V_sx/V_r and α' = −V_y/V_r, i.e. κ = (ω·R_e − V_x)/|V_x| and
 /// tan α = −V_y/|V_x| (tyre_model.h signs) wherever |V_x| >= v_low. α' is therefore the lateral
-/// slip tan α': pass atan(α') as TyreInput::alpha_rad (and κ' as TyreInput::kappa). At
+/// slip tan α': pass it as TyreInput::tan_alpha (or atan(α') as alpha_rad), κ' as kappa. At
 /// constant speed the slips approach their steady values with time constants σ/|V_x|.
 ///
 /// Low-speed treatment, "C¹ speed floor": V_r is |V_x| floored smoothly below v_low,

@@ -9,12 +9,19 @@
 /// negative of TNO's α_W = atan(V_y/|V_x|), so that a positive α gives a positive (leftward)
 /// F_y; F_z > 0 is the vertical load. Implementations state their low-speed treatment.
 
+#include <limits>
+
 namespace awdsim {
 
 struct TyreInput {
   double fz_N{0.0};       ///< vertical load, >= 0
   double kappa{0.0};      ///< longitudinal slip ratio (transient slip if relaxation is used)
   double alpha_rad{0.0};  ///< slip angle (transient slip angle if relaxation is used)
+  /// tan(alpha_rad) if the caller has it (the driveline's transient slip state is tan α',
+  /// tyres/transient_slip.h); the Magic Formula then uses it instead of computing tan, and the
+  /// driveline leaves alpha_rad unset on its F_x-only calls (no atan either). NaN (the
+  /// default): tan(alpha_rad). InValidityRange reads alpha_rad.
+  double tan_alpha{std::numeric_limits<double>::quiet_NaN()};
   double gamma_rad{0.0};  ///< inclination (camber) angle
   double vx_m_s{0.0};     ///< longitudinal speed of the wheel centre in the wheel frame
   double mu_road{1.0};    ///< road friction relative to the tyre file's test surface, > 0

@@ -367,5 +367,31 @@ TEST(MagicFormulaTyreLongitudinal, MatchesTheCombinedForce) {
         }
 }
 
+// The driveline passes its transient slip state tan α' as TyreInput::tan_alpha and leaves the
+// angle unset on F_x-only calls. Given tan(α) there, the forces and the moment are the same
+// numbers bit for bit as from α (the tan that is skipped is the one the caller already took;
+// tan is odd in glibc, so −tan(α) = tan(−α) exactly), and alpha_rad is not read at all.
+TEST(MagicFormulaTyre, TanAlphaGivenGivesTheSameForcesAsTheAngle) {
+  const MagicFormulaTyre tyre = Shipped();
+  for (double fz : {1500.0, 4000.0, 7000.0})
+    for (double kappa : {-0.4, 0.0, 0.02, 0.6})
+      for (double alpha : {-0.2, -0.01, 0.0, 0.03, 0.15}) {
+        TyreInput angle;
+        angle.fz_N = fz;
+        angle.kappa = kappa;
+        angle.alpha_rad = alpha;
+        angle.vx_m_s = 15.0;
+        TyreInput tangent = angle;
+        tangent.tan_alpha = std::tan(alpha);
+        tangent.alpha_rad = 99.0;  // must not be read
+        const TyreForces a = tyre.Forces(angle);
+        const TyreForces t = tyre.Forces(tangent);
+        EXPECT_EQ(a.fx_N, t.fx_N) << fz << " " << kappa << " " << alpha;
+        EXPECT_EQ(a.fy_N, t.fy_N) << fz << " " << kappa << " " << alpha;
+        EXPECT_EQ(a.mz_Nm, t.mz_Nm) << fz << " " << kappa << " " << alpha;
+        EXPECT_EQ(tyre.LongitudinalForce_N(angle), tyre.LongitudinalForce_N(tangent));
+      }
+}
+
 }  // namespace
 }  // namespace awdsim
