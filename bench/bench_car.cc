@@ -372,7 +372,6 @@ class CarLoop {
   template <bool kTimed>
   void Run(StageTimes* times, std::vector<ReplayStep>* replay) {
     const double h = s_.step_s;
-    const awdsim::DrivelineParams& dp = s_.driveline;
     const awdsim::Schedule& brakes = s_.driver.brake_torque_schedule;
     Clock::time_point mark;
     const auto lap = [&](double& into) {
@@ -410,19 +409,10 @@ class CarLoop {
       const awdsim::DrivelineOutputs out0 = driveline_.EvaluateWithoutTyres(solver_->state());
       if (times) lap(times->evaluate_s);
 
-      // the ECU without a CAN bus, as CarSimulation::EcuView
-      awdsim::EcuInputs in;
-      in.wheel_speed_rad_s = out0.wheel_speed_rad_s;
-      in.vehicle_speed_m_s = chassis_.Speed_m_s();
-      in.engine_torque_Nm = out0.engine_torque_Nm;
-      in.accelerator = inputs_.throttle;
-      in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
-      in.abs_active = abs_active;
-      in.esp_active = esp_active;
-      in.slip_speed_rad_s =
-          dp.angle_gear_ratio * 0.5 * (out0.wheel_speed_rad_s[0] + out0.wheel_speed_rad_s[1]) -
-          dp.RearFinalDriveRatio() * 0.5 * (out0.wheel_speed_rad_s[2] + out0.wheel_speed_rad_s[3]);
-      ecu_.Step(k, out0.pressure_Pa, in);
+      // the ECU without a CAN bus, as CarSimulation's
+      ecu_.Step(k, out0.pressure_Pa,
+                awdsim::TrueEcuInputs(s_.driveline, out0, inputs_, chassis_.Speed_m_s(), abs_active,
+                                      esp_active));
       inputs_.valve_stiffness_Pa_s_m3 = ecu_.ValveStiffness_Pa_s_m3();
       driveline_.SetInputs(inputs_);
       const bool reinit =

@@ -87,6 +87,21 @@ double ResistanceForce_N(const VehicleParams& v, double speed_m_s) {
 
 }  // namespace
 
+EcuInputs TrueEcuInputs(const DrivelineParams& dp, const DrivelineOutputs& out,
+                        const DrivelineInputs& in, double vehicle_speed_m_s, bool abs_active,
+                        bool esp_active) {
+  EcuInputs e;
+  e.wheel_speed_rad_s = out.wheel_speed_rad_s;
+  e.vehicle_speed_m_s = vehicle_speed_m_s;
+  e.engine_torque_Nm = out.engine_torque_Nm;
+  e.accelerator = in.throttle;
+  e.brake_light = in.brake_torque_Nm[0] > 0.0;
+  e.abs_active = abs_active;
+  e.esp_active = esp_active;
+  e.slip_speed_rad_s = EcuSlipSpeed_rad_s(dp, e.wheel_speed_rad_s);
+  return e;
+}
+
 std::vector<std::string> CarSimulation::ChannelNames() {
   std::vector<std::string> n = {"time_s",
                                 "vehicle_speed_m_s",
@@ -207,16 +222,7 @@ EcuInputs CarSimulation::EcuView(long k, const DrivelineOutputs& out) {
   const DrivelineParams& dp = scenario_.driveline;
   EcuInputs in;
   if (!bus_) {
-    // no bus: the ECU reads the true signals
-    in.wheel_speed_rad_s = out.wheel_speed_rad_s;
-    in.vehicle_speed_m_s = chassis_.Speed_m_s();
-    in.engine_torque_Nm = out.engine_torque_Nm;
-    in.accelerator = inputs_.throttle;
-    in.brake_light = inputs_.brake_torque_Nm[0] > 0.0;
-    in.abs_active = abs_active_;
-    in.esp_active = esp_active_;
-    in.slip_speed_rad_s = EcuSlipSpeed_rad_s(dp, in.wheel_speed_rad_s);
-    return in;
+    return TrueEcuInputs(dp, out, inputs_, chassis_.Speed_m_s(), abs_active_, esp_active_);
   }
   // the senders' true signals; the ABS reports wheel speeds as circumferential speeds at its
   // coded rolling radius (the nominal tyre's), and the ECU turns them back with the same radius

@@ -47,6 +47,13 @@ namespace awdsim {
 /// scenario gives the ECU its own number.
 Scenario WithEcuKnowledge(Scenario s);
 
+/// What the ECU reads without a CAN bus: the true signals of the driveline outputs, the chassis
+/// speed and the driver's inputs, and its slip estimate from the wheel speeds (the angle gear's
+/// input speed minus the rear final drive's, propshaft twist neglected).
+EcuInputs TrueEcuInputs(const DrivelineParams& dp, const DrivelineOutputs& out,
+                        const DrivelineInputs& in, double vehicle_speed_m_s, bool abs_active,
+                        bool esp_active);
+
 class CarSimulation {
  public:
   /// Channel names, in column order. time_s first.
