@@ -210,7 +210,10 @@ TEST(Car, SteppingPastMacroStepsAgreesWithStoppingAtThem) {
 // a restart; the first step of a walk comes with the controller sample that set the target. In
 // the open-loop launch the needle walks once, starting at the throttle step (a restart anyway);
 // the scheduled PI sets new targets again and again. The other coupling types never restart
-// for the needle (the ECU runs and moves it all the same).
+// for the needle (the ECU runs and moves it all the same). Measured in these 3 s: the open-loop
+// needle travels 197 steps with either stepper period (> 150: a real walk, not a few steps),
+// 1 restart; the PI 227 steps, 39 restarts — more than 5 (a walk's first step still restarts)
+// and fewer than half the steps (most come announced).
 TEST(Car, NeedleStepsRestartCvodeOnlyWhereNotKnownInAdvance) {
   const CarRun open_loop = RunCar("launch_tarmac_2nd_30kmh.yaml", {"duration_s=3"});
   EXPECT_GT(open_loop.needle_travel_steps, 150);

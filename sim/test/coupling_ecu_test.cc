@@ -62,7 +62,8 @@ TEST(CouplingEcu, EveryNeedleStepButAWalksFirstIsAnnouncedOneStepAhead) {
                 c.at_samples);
     EXPECT_EQ(c.unexplained, 0) << period;
     EXPECT_EQ(c.announced_but_not_a_stepper_period, 0) << period;
-    // the swinging reading keeps the PI walking: most steps come announced
+    // the swinging reading keeps the PI walking: most steps come announced (measured 731
+    // against 237 at 1 ms, 824 against 110 at 2 ms; deterministic, no randomness in the walk)
     EXPECT_GT(c.announced, 3 * c.at_samples) << period;
     EXPECT_GT(c.at_samples, 0) << period;
   }
